@@ -1,0 +1,125 @@
+"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+from sb3_maddpg.envs.errors import ScenarioError, SimulationError
+
+METRIC_ROWS = (
+    ("trips_completed", "trips completed", "veh"),
+    ("delay_mean", "average delay", "s/veh"),
+    ("timeloss_mean", "average time loss", "s/veh"),
+    ("duration_mean", "average trip time", "s"),
+    ("waiting_mean", "average waiting time", "s"),
+    ("queue_mean", "average queue", "veh/lane"),
+    ("teleports", "teleports", ""),
+)
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return "nan" if math.isnan(value) else f"{value:.2f}"
+    return str(value)
+
+
+def cmd_scenarios(args: argparse.Namespace, console: Console) -> None:
+    from sb3_maddpg.envs import catalogue, make_parallel_env
+
+    table = Table(title="sb3-maddpg scenarios")
+    for col in ("scenario", "agents", "phases per agent", "window (s)", "preset"):
+        table.add_column(col)
+    for name, sc in catalogue().items():
+        env = make_parallel_env(name)
+        phases = " ".join(str(s.n_phases) for s in env.signals)
+        table.add_row(name, str(len(env.signals)), phases, f"{sc.begin}-{sc.end}", sc.preset)
+    console.print(table)
+
+
+def _env_kwargs(args: argparse.Namespace) -> dict[str, Any]:
+    kwargs: dict[str, Any] = {}
+    if args.scenario is None:
+        if args.sumocfg:
+            kwargs["sumocfg"] = args.sumocfg
+        elif args.net_file and args.route_file:
+            kwargs.update(net_file=args.net_file, route_file=args.route_file)
+        else:
+            raise ScenarioError("give --scenario NAME, or --net-file F --route-file F (or --sumocfg F) for your own network")
+    for key in ("begin", "end", "preset", "backend"):
+        if getattr(args, key) is not None:
+            kwargs[key] = getattr(args, key)
+    return kwargs
+
+
+def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
+    from sb3_maddpg.evaluation import evaluate
+
+    result = evaluate(args.controller, args.scenario, seed=args.seed, env_kwargs=_env_kwargs(args))
+    table = Table(title=f"{result['controller']} on {result['scenario']} (seed {result['seed']})")
+    table.add_column("metric")
+    table.add_column("value", justify="right")
+    table.add_column("unit")
+    for key, label, unit in METRIC_ROWS:
+        table.add_row(label, _fmt(result[key]), unit)
+    console.print(table)
+    if args.json:
+        path = Path(args.json)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(json.dumps(result, indent=2))
+        tmp.replace(path)  # atomic: a reader never sees half a file
+        console.print(f"wrote {path}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``sb3-maddpg``."""
+    parser = argparse.ArgumentParser(prog="sb3-maddpg", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser("scenarios", help="list the scenario catalogue").set_defaults(func=cmd_scenarios)
+
+    ev = sub.add_parser("evaluate", help="play one episode with a controller and print its metrics")
+    where = ev.add_argument_group("network (a catalogue scenario, or your own files)")
+    where.add_argument("--scenario", help="a catalogue scenario (see `sb3-maddpg scenarios`)")
+    where.add_argument("--net-file", help="your SUMO network (.net.xml)")
+    where.add_argument("--route-file", help="your demand (.rou.xml)")
+    where.add_argument("--sumocfg", help="your .sumocfg instead of --net-file/--route-file")
+    where.add_argument("--begin", type=int, help="episode start (s); default: the scenario's")
+    where.add_argument("--end", type=int, help="episode end (s); default: the scenario's")
+    where.add_argument("--preset", choices=("paper", "resco"), help="decision interval / yellow preset")
+    where.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API (default libsumo)")
+    ev.add_argument("--controller", required=True, help="fixed | max-pressure | random | PATH.zip (a trained model)")
+    ev.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
+    ev.add_argument("--json", help="also write the metrics and the per-minute series to this JSON file")
+    ev.set_defaults(func=cmd_evaluate)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; bad input ends with a one-line error and exit status 2.
+
+    :param argv: the arguments (default: sys.argv[1:])
+    """
+    args = build_parser().parse_args(argv)
+    console = Console()
+    try:
+        args.func(args, console)
+    except (ScenarioError, SimulationError, ValueError, FileNotFoundError) as exc:
+        print(f"sb3-maddpg: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("sb3-maddpg: interrupted", file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,97 @@
+"""JointTrafficEnv: the centralized gymnasium view of a TrafficSignalEnv, and ``make_env``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from sb3_maddpg.common.agent_layout import AgentLayout
+from sb3_maddpg.envs.scenarios import get_scenario, preset_settings
+from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
+
+
+class JointTrafficEnv(gym.Env):
+    """All intersections as one gymnasium env: what MADDPG and the SB3 baselines train on.
+
+    The observation is every agent's observation concatenated in agent order (a Box), the action
+    one green-phase index per agent (MultiDiscrete), the reward the team sum; ``info`` holds the
+    per-agent rewards as ``info["agent_rewards"]`` (agent order) and the simulation time.
+    ``agent_layout`` tells which slice of the observation and how many phases belong to each agent.
+
+    :param parallel_env: the per-intersection env to wrap
+    """
+
+    metadata = {"render_modes": ["human"]}
+
+    def __init__(self, parallel_env: TrafficSignalEnv) -> None:
+        self.parallel_env = parallel_env
+        agents = parallel_env.possible_agents
+        obs_spaces = [parallel_env.observation_space(a) for a in agents]
+        self.agent_layout = AgentLayout.from_sizes(
+            agents, [s.shape[0] for s in obs_spaces], [parallel_env.action_space(a).n for a in agents]
+        )
+        self.observation_space = gym.spaces.Box(
+            np.concatenate([s.low for s in obs_spaces]), np.concatenate([s.high for s in obs_spaces]), dtype=np.float32
+        )
+        self.action_space = gym.spaces.MultiDiscrete(list(self.agent_layout.n_actions))
+        self.render_mode = parallel_env.render_mode
+
+    def _join(self, obs: dict[str, np.ndarray]) -> np.ndarray:
+        return np.concatenate([obs[a] for a in self.agent_layout.agent_ids]).astype(np.float32)
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
+        super().reset(seed=seed)
+        obs, _ = self.parallel_env.reset(seed=seed, options=options)
+        return self._join(obs), {"sim_time": self.parallel_env.sim_time}
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
+        action = np.asarray(action).reshape(-1)
+        if action.shape[0] != self.agent_layout.n_agents:
+            raise ValueError(f"expected {self.agent_layout.n_agents} actions (one per traffic light), got {action.shape[0]}")
+        obs, rewards, terms, truncs, _ = self.parallel_env.step(dict(zip(self.agent_layout.agent_ids, action.tolist())))
+        agent_rewards = np.array([rewards[a] for a in self.agent_layout.agent_ids], dtype=np.float64)
+        info = {"agent_rewards": agent_rewards, "sim_time": self.parallel_env.sim_time}
+        return self._join(obs), float(agent_rewards.sum()), any(terms.values()), any(truncs.values()), info
+
+    def close(self) -> None:
+        self.parallel_env.close()
+
+
+def make_parallel_env(
+    scenario: str | None = None,
+    *,
+    net_file: str | Path | None = None,
+    route_file: str | Path | list[str | Path] | None = None,
+    sumocfg: str | Path | None = None,
+    preset: str | None = None,
+    **kwargs: Any,
+) -> TrafficSignalEnv:
+    """Build the per-intersection PettingZoo env of a catalogue scenario or of your own files.
+
+    :param scenario: a catalogue name (``sb3-maddpg scenarios`` lists them), or None with files
+    :param net_file: your network, instead of a scenario
+    :param route_file: your demand, with ``net_file``
+    :param sumocfg: your .sumocfg, instead of net_file/route_file
+    :param preset: ``"paper"`` (1 s decisions, 4 s yellow) or ``"resco"`` (10 s / 3 s); default: the
+        scenario's own, or ``"paper"`` for your files
+    :param kwargs: further TrafficSignalEnv arguments; they override the scenario and preset
+    """
+    if scenario is not None:
+        if net_file is not None or route_file is not None or sumocfg is not None:
+            raise ValueError("give either a scenario name or your own net_file/route_file/sumocfg, not both")
+        base = get_scenario(scenario).env_kwargs(preset)
+    else:
+        base = {"net_file": net_file, "route_file": route_file, "sumocfg": sumocfg, **preset_settings(preset or "paper")}
+    return TrafficSignalEnv(**{**base, **kwargs})
+
+
+def make_env(scenario: str | None = None, **kwargs: Any) -> JointTrafficEnv:
+    """Build the centralized gymnasium env of a scenario (see :func:`make_parallel_env` for the arguments).
+
+    :param scenario: a catalogue name, or None with ``net_file``/``route_file`` or ``sumocfg``
+    :param kwargs: ``net_file``, ``route_file``, ``sumocfg``, ``preset`` and TrafficSignalEnv arguments
+    """
+    return JointTrafficEnv(make_parallel_env(scenario, **kwargs))

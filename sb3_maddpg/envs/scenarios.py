@@ -1,0 +1,224 @@
+"""The scenario catalogue and the checks that SUMO input files get before SUMO sees them.
+
+The catalogue is ``envs/scenarios.yml`` in the repository (installed as ``sb3_maddpg/scenarios``):
+the RESCO networks are read from the files the installed sumo-rl package ships (located without
+importing sumo_rl, whose import needs SUMO_HOME), the generated ones from their folders beside it.
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import importlib.util
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from sb3_maddpg.envs.errors import ScenarioError
+
+# Decision interval, yellow time and minimum green (s) of the two presets; scenarios may override.
+PRESETS: dict[str, dict[str, int]] = {
+    "paper": {"delta_time": 1, "yellow_time": 4, "min_green": 5},
+    "resco": {"delta_time": 10, "yellow_time": 3, "min_green": 5},
+}
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A catalogue entry: a network, its demand and its time window.
+
+    :param name: the scenario's name (``sb3_maddpg/<name>-v0`` is its gymnasium id)
+    :param net_file: the SUMO network
+    :param route_files: the demand
+    :param begin: start of the episode (s of simulation time)
+    :param end: end of the episode (s)
+    :param preset: the default preset (``"paper"`` or ``"resco"``)
+    :param description: one line for listings
+    :param preset_overrides: per preset, settings that differ on this network (e.g. arterial4x4)
+    """
+
+    name: str
+    net_file: Path
+    route_files: tuple[Path, ...]
+    begin: int
+    end: int
+    preset: str
+    description: str = ""
+    preset_overrides: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+    def env_kwargs(self, preset: str | None = None) -> dict[str, Any]:
+        """Keyword arguments of TrafficSignalEnv for this scenario under a preset.
+
+        :param preset: ``"paper"``, ``"resco"``, or None for the scenario's own default
+        """
+        preset = preset or self.preset
+        return {
+            "net_file": str(self.net_file),
+            "route_file": [str(p) for p in self.route_files],
+            "begin": self.begin,
+            "end": self.end,
+            "name": self.name,
+            **preset_settings(preset),
+            **self.preset_overrides.get(preset, {}),
+        }
+
+
+def preset_settings(preset: str) -> dict[str, int]:
+    """delta_time, yellow_time and min_green of a preset.
+
+    :param preset: ``"paper"`` or ``"resco"``
+    """
+    if preset not in PRESETS:
+        raise ScenarioError(f"unknown preset {preset!r}: use one of {', '.join(PRESETS)}")
+    return dict(PRESETS[preset])
+
+
+def _sumo_rl_nets() -> Path:
+    spec = importlib.util.find_spec("sumo_rl")
+    if spec is None or not spec.submodule_search_locations:
+        raise ScenarioError("the RESCO networks come from the sumo-rl package, which is not installed: pip install sumo-rl")
+    return Path(next(iter(spec.submodule_search_locations))) / "nets"
+
+
+def catalogue_dir() -> Path:
+    """The folder of the scenario catalogue: installed as sb3_maddpg/scenarios, envs/ in a checkout."""
+    package = Path(__file__).resolve().parents[1]
+    installed = package / "scenarios"
+    return installed if installed.is_dir() else package.parent / "envs"
+
+
+@functools.cache
+def catalogue() -> dict[str, Scenario]:
+    """All scenarios of the catalogue, by name."""
+    root = catalogue_dir()
+    entries = yaml.safe_load((root / "scenarios.yml").read_text())
+    scenarios = {}
+    for name, entry in entries.items():
+        folder_spec = entry["folder"]
+        if folder_spec.startswith("sumo-rl:"):
+            folder = _sumo_rl_nets() / folder_spec.removeprefix("sumo-rl:")
+        else:
+            folder = root / folder_spec
+        scenarios[name] = Scenario(
+            name=name,
+            net_file=folder / entry["net"],
+            route_files=tuple(folder / r for r in entry["routes"]),
+            begin=int(entry["begin"]),
+            end=int(entry["end"]),
+            preset=entry["preset"],
+            description=entry.get("description", ""),
+            preset_overrides=entry.get("presets", {}),
+        )
+    return scenarios
+
+
+def get_scenario(name: str) -> Scenario:
+    """Look up a scenario by name, with a suggestion when the name is misspelled.
+
+    :param name: the scenario's name
+    """
+    scenarios = catalogue()
+    if name not in scenarios:
+        close = difflib.get_close_matches(name, scenarios, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise ScenarioError(
+            f"unknown scenario {name!r}{hint}; `sb3-maddpg scenarios` lists them: {', '.join(sorted(scenarios))}"
+        )
+    return scenarios[name]
+
+
+def _parse_xml(path: Path, what: str) -> ET.Element:
+    if not path.is_file():
+        raise ScenarioError(f"{what} {path} does not exist or is not a file")
+    try:
+        return ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise ScenarioError(f"{what} {path} is not valid XML ({exc}): fix or regenerate the file") from None
+    except OSError as exc:
+        raise ScenarioError(f"{what} {path} cannot be read: {exc.strerror}") from None
+
+
+def _time(value: str | None) -> float | None:
+    try:
+        return float(value) if value is not None else None
+    except ValueError:  # "triggered", "now", ... : not a planned time
+        return None
+
+
+@functools.cache
+def _departures(path: Path, mtime: float) -> tuple[tuple[float, float], ...]:
+    """(first, last) planned departure time of each vehicle, trip, flow or person of a route file."""
+    root = _parse_xml(path, "route file")
+    spans = []
+    for el in root.iter():
+        if el.tag in ("vehicle", "trip", "person", "personFlow", "container"):
+            t = _time(el.get("depart"))
+            if t is not None:
+                spans.append((t, t))
+        elif el.tag == "flow":
+            begin, end = _time(el.get("begin", "0")), _time(el.get("end"))
+            if begin is not None:
+                spans.append((begin, end if end is not None else math.inf))
+    return tuple(spans)
+
+
+def check_sumo_files(net_file: Path, route_files: Sequence[Path], begin: float, end: float) -> None:
+    """Check the network and demand before SUMO reads them.
+
+    libsumo crashes the whole process on a malformed network file (segmentation fault) and says
+    only "Process Error" on a missing one, so both are checked here first.
+
+    :param net_file: the network
+    :param route_files: the demand files
+    :param begin: start of the episode (s)
+    :param end: end of the episode (s)
+    """
+    if not end > begin:
+        raise ScenarioError(f"the time window is empty: end={end} must be after begin={begin}")
+    root = _parse_xml(net_file, "network file")
+    if root.tag != "net":
+        raise ScenarioError(f"network file {net_file} has root element <{root.tag}>, not <net>: is it a SUMO .net.xml?")
+    if root.find("tlLogic") is None:
+        raise ScenarioError(
+            f"network {net_file} has no traffic lights (no <tlLogic>): nothing to control; build it with "
+            "netconvert --tls.guess or pick a network with signals"
+        )
+    spans = [s for p in route_files for s in _departures(p, p.stat().st_mtime if p.is_file() else 0.0)]
+    if not any(first < end and last >= begin for first, last in spans):
+        files = ", ".join(str(p) for p in route_files)
+        raise ScenarioError(
+            f"no vehicle departs between begin={begin:g} and end={end:g} s in {files}: choose the time window of the "
+            "demand (e.g. the Cologne networks run 25200-28800)"
+        )
+
+
+def read_sumocfg(path: Path) -> tuple[Path, tuple[Path, ...], float | None, float | None]:
+    """The network, route files, begin and end named by a .sumocfg file.
+
+    :param path: the .sumocfg file
+    """
+    root = _parse_xml(path, "SUMO configuration")
+
+    def value(*names: str) -> str | None:
+        for name in names:
+            el = root.find(f".//{name}")
+            if el is not None and el.get("value"):
+                return el.get("value")
+        return None
+
+    net = value("net-file", "n")
+    if net is None:
+        raise ScenarioError(f"SUMO configuration {path} names no <net-file>")
+    routes = value("route-files", "r") or ""
+    resolve = lambda p: (path.parent / p.strip()).resolve()  # noqa: E731 - paths are relative to the config
+    return (
+        resolve(net),
+        tuple(resolve(r) for r in routes.split(",") if r.strip()),
+        _time(value("begin", "b")),
+        _time(value("end", "e")),
+    )

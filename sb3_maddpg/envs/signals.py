@@ -1,0 +1,96 @@
+"""The structure of a signalized intersection, read from SUMO: green phases, lanes, movements.
+
+The agent's action is "which green phase next" among the feasible green phases of the light's
+own program, in no fixed order (the paper's phase-switch action). A change goes through a yellow
+state built from the two green states.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sb3_maddpg.envs.errors import ScenarioError
+
+# Space a queued vehicle takes on a lane: SUMO's default passenger car length (5 m) plus min gap (2.5 m).
+VEHICLE_SPACE_M = 7.5
+
+
+def is_green(state: str) -> bool:
+    """Whether a signal state string is a green phase (some green, no yellow or red-yellow)."""
+    return any(c in "Gg" for c in state) and not any(c in "yYu" for c in state)
+
+
+def yellow_state(from_state: str, to_state: str) -> str:
+    """The yellow state between two green states: links that lose green show yellow.
+
+    :param from_state: the green state being left
+    :param to_state: the green state that follows
+    """
+    return "".join("y" if a in "Gg" and b in "rs" else a for a, b in zip(from_state, to_state))
+
+
+@dataclass(frozen=True)
+class SignalLayout:
+    """What an agent controls: one traffic light's green phases, lanes and movements.
+
+    :param tls_id: SUMO's traffic light id
+    :param green_states: the feasible green phases (signal state strings), the agent's actions
+    :param in_lanes: incoming lanes controlled by the light, in link order
+    :param out_lanes: outgoing lanes of its links
+    :param lane_capacity: vehicles that fit on each incoming lane (length / 7.5 m)
+    :param movements: for each green phase, (incoming lane index, outgoing lane index) pairs with green
+    """
+
+    tls_id: str
+    green_states: tuple[str, ...]
+    in_lanes: tuple[str, ...]
+    out_lanes: tuple[str, ...]
+    lane_capacity: np.ndarray
+    movements: tuple[tuple[tuple[int, int], ...], ...]
+
+    @property
+    def n_phases(self) -> int:
+        """Number of green phases (actions)."""
+        return len(self.green_states)
+
+    @classmethod
+    def from_sumo(cls, api: Any, tls_id: str) -> SignalLayout:
+        """Read a traffic light's structure from a running simulation.
+
+        :param api: the libsumo module or a traci connection
+        :param tls_id: the traffic light
+        """
+        program = api.trafficlight.getProgram(tls_id)
+        logics = [lg for lg in api.trafficlight.getAllProgramLogics(tls_id) if lg.programID == program]
+        phases = logics[0].phases if logics else []
+        greens = tuple(dict.fromkeys(p.state for p in phases if is_green(p.state)))
+        if len(greens) < 2:
+            raise ScenarioError(
+                f"traffic light {tls_id!r} has {len(greens)} green phase(s) in program {program!r}; an agent needs at "
+                "least 2 to choose from: give it a real signal program or leave it out of the network's lights"
+            )
+        links = api.trafficlight.getControlledLinks(tls_id)
+        if any(len(s) != len(links) for s in greens):
+            raise ScenarioError(
+                f"traffic light {tls_id!r}: its phases have {len(greens[0])} signals but it controls {len(links)} links"
+            )
+        in_lanes = tuple(dict.fromkeys(link[0] for group in links for link in group))
+        out_lanes = tuple(dict.fromkeys(link[1] for group in links for link in group))
+        in_index = {lane: i for i, lane in enumerate(in_lanes)}
+        out_index = {lane: i for i, lane in enumerate(out_lanes)}
+        movements = tuple(
+            tuple(
+                dict.fromkeys(
+                    (in_index[link[0]], out_index[link[1]])
+                    for signal, group in zip(state, links)
+                    if signal in "Gg"
+                    for link in group
+                )
+            )
+            for state in greens
+        )
+        capacity = np.array([max(api.lane.getLength(lane) / VEHICLE_SPACE_M, 1.0) for lane in in_lanes], dtype=np.float32)
+        return cls(tls_id, greens, in_lanes, out_lanes, capacity, movements)

@@ -1,0 +1,173 @@
+"""Starting, driving and closing one SUMO simulation through libsumo or traci.
+
+libsumo runs SUMO inside this process: fast, but one simulation per process, and its own errors
+say only "Process Error" (the real text goes to file descriptor 2). traci runs a ``sumo`` (or
+``sumo-gui``) subprocess per simulation. This module hides those differences and closes SUMO's
+traps: a second libsumo start that would silently replace the first is refused, SUMO's error text
+is put into the exception, and a half-started simulation is closed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import itertools
+import os
+import subprocess
+import sys
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import libsumo
+import sumo
+import traci
+
+from sb3_maddpg.envs.errors import SimulationError
+
+BACKENDS = ("libsumo", "traci")
+# Exceptions that SUMO raises through either API (traci's and libsumo's are distinct classes).
+SUMO_ERRORS: tuple[type[Exception], ...] = (
+    libsumo.TraCIException,
+    libsumo.FatalTraCIError,
+    traci.exceptions.TraCIException,
+    traci.exceptions.FatalTraCIError,
+)
+
+_active_libsumo: Simulation | None = None
+_labels = itertools.count()
+
+
+def sumo_binary(gui: bool = False) -> str:
+    """Path of the ``sumo`` (or ``sumo-gui``) binary of the installed eclipse-sumo wheel.
+
+    :param gui: return sumo-gui instead of sumo
+    """
+    name = "sumo-gui" if gui else "sumo"
+    path = Path(sumo.SUMO_HOME) / "bin" / name
+    if not path.exists():
+        raise SimulationError(f"{name} was not found at {path}: reinstall the eclipse-sumo package")
+    return str(path)
+
+
+def _sumo_error_text(captured: str, exc: BaseException) -> str:
+    """SUMO's own error lines, or the exception's text when SUMO printed none."""
+    lines = [line.strip() for line in captured.splitlines() if line.strip().startswith("Error")]
+    text = "; ".join(lines) if lines else str(exc).strip()
+    return " ".join(text.split())  # one line
+
+
+@contextlib.contextmanager
+def _capture_stderr_fd() -> Iterator[list[str]]:
+    """Capture what C++ code writes to file descriptor 2 (libsumo's error text)."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    out: list[str] = []
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield out
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            out.append(tmp.read().decode(errors="replace"))
+
+
+class Simulation:
+    """One SUMO simulation.
+
+    :param args: SUMO command-line options, without the binary (e.g. ``["-n", "a.net.xml"]``)
+    :param backend: ``"libsumo"`` (in-process, one simulation per process) or ``"traci"``
+        (a SUMO subprocess; needed for sumo-gui and for several simulations in one process)
+    :param use_gui: run sumo-gui (traci backend only)
+    :param name: what to call this simulation in error messages (e.g. the scenario name)
+    """
+
+    def __init__(self, args: list[str], backend: str = "libsumo", use_gui: bool = False, name: str = "simulation") -> None:
+        if backend not in BACKENDS:
+            raise ValueError(f"unknown backend {backend!r}: use one of {', '.join(BACKENDS)}")
+        if use_gui and backend == "libsumo":
+            raise ValueError("sumo-gui needs backend='traci' (libsumo has no GUI)")
+        self.args = list(args)
+        self.backend = backend
+        self.use_gui = use_gui
+        self.name = name
+        self.api: Any = None
+        self._proc: subprocess.Popen | None = None
+        self._label: str | None = None
+
+    @property
+    def running(self) -> bool:
+        """Whether the simulation is started and not yet closed."""
+        return self.api is not None
+
+    def start(self) -> Any:
+        """Start SUMO and return its API object (the ``libsumo`` module or a traci connection)."""
+        global _active_libsumo
+        if self.running:
+            raise SimulationError(f"{self.name}: the simulation is already running; close it first")
+        if self.backend == "libsumo":
+            if _active_libsumo is not None:
+                raise SimulationError(
+                    f"cannot start {self.name}: libsumo already runs {_active_libsumo.name} in this process and "
+                    "allows one simulation per process; close that env first, use backend='traci', or run the "
+                    "envs in subprocesses (SubprocVecEnv)"
+                )
+            with _capture_stderr_fd() as captured:
+                try:
+                    libsumo.start(["sumo", *self.args])
+                except SUMO_ERRORS as exc:
+                    with contextlib.suppress(*SUMO_ERRORS):  # a failed start can leave a half-started sim
+                        libsumo.close()
+                    failure: BaseException | None = exc
+                else:
+                    failure = None
+            if failure is not None:
+                raise SimulationError(f"SUMO could not start {self.name}: {_sumo_error_text(captured[0], failure)}")
+            _active_libsumo = self
+            self.api = libsumo
+        else:
+            self._start_traci()
+        return self.api
+
+    def _start_traci(self) -> None:
+        self._label = f"sb3_maddpg_{os.getpid()}_{next(_labels)}"
+        port = traci.getFreeSocketPort()
+        err = tempfile.TemporaryFile()
+        cmd = [sumo_binary(self.use_gui), *self.args, "--remote-port", str(port)]
+        if self.use_gui:
+            cmd += ["--start", "--quit-on-end"]
+        self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err)
+        try:
+            traci.init(port, label=self._label, proc=self._proc, doSwitch=False)
+        except SUMO_ERRORS as exc:
+            self._proc.wait(timeout=10)
+            err.seek(0)
+            text = _sumo_error_text(err.read().decode(errors="replace"), exc)
+            self._proc = None
+            raise SimulationError(f"SUMO could not start {self.name}: {text}") from None
+        finally:
+            err.close()
+        self.api = traci.getConnection(self._label)
+
+    @property
+    def pid(self) -> int | None:
+        """Process id of the SUMO subprocess (traci backend), or None."""
+        return self._proc.pid if self._proc is not None else None
+
+    def close(self) -> None:
+        """Close the simulation; safe to call more than once and after SUMO died."""
+        global _active_libsumo
+        if not self.running:
+            return
+        with contextlib.suppress(*SUMO_ERRORS, OSError):
+            self.api.close()
+        self.api = None
+        if self.backend == "libsumo":
+            _active_libsumo = None
+        elif self._proc is not None:
+            if self._proc.poll() is None:
+                self._proc.kill()
+            self._proc.wait(timeout=10)
+            self._proc = None

@@ -1,0 +1,372 @@
+"""TrafficSignalEnv: a PettingZoo ParallelEnv with one agent per traffic light of a SUMO network."""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from sb3_maddpg.envs.errors import ScenarioError, SimulationError
+from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, observation_space, observe
+from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
+from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
+from sb3_maddpg.envs.signals import SignalLayout, yellow_state
+from sb3_maddpg.envs.sumo import SUMO_ERRORS, Simulation
+
+VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
+SIGNAL_CONTROL = ("agents", "program")
+
+
+def _positive_int(name: str, value: Any, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float)) or value != int(value) or value < minimum:
+        raise ScenarioError(f"{name}={value!r} is invalid: it must be a whole number of seconds >= {minimum}")
+    return int(value)
+
+
+@functools.cache
+def _read_signals(args: tuple[str, ...], backend: str, name: str) -> tuple[SignalLayout, ...]:
+    """Read every traffic light's structure with a short-lived simulation (cached per input files)."""
+    # A probe must not replace a running libsumo simulation of this process: use a subprocess then.
+    sim = Simulation(list(args), backend="traci" if backend == "libsumo" and _active_libsumo_running() else backend, name=name)
+    api = sim.start()
+    try:
+        tls_ids = sorted(api.trafficlight.getIDList())
+        if not tls_ids:
+            raise ScenarioError(f"{name} has no traffic lights: nothing to control")
+        return tuple(SignalLayout.from_sumo(api, tls) for tls in tls_ids)
+    finally:
+        sim.close()
+
+
+def _active_libsumo_running() -> bool:
+    from sb3_maddpg.envs import sumo as sumo_module
+
+    return sumo_module._active_libsumo is not None
+
+
+class TrafficSignalEnv(ParallelEnv):
+    """One agent per traffic-light-controlled intersection of a SUMO network.
+
+    Every ``delta_time`` seconds each agent chooses its next green phase among its light's feasible
+    green phases (in no fixed order). A change first shows a yellow state for ``yellow_time``
+    seconds (spanning several decisions when ``delta_time < yellow_time``, as in the paper's 1 s
+    steps with 4 s yellow); while it runs, and until the green has lasted ``min_green`` seconds,
+    the agent's choice is ignored. See :mod:`sb3_maddpg.envs.observations` and
+    :mod:`sb3_maddpg.envs.rewards` for what agents see and get.
+
+    :param net_file: the SUMO network (.net.xml)
+    :param route_file: the demand: one route file or a list of them
+    :param sumocfg: a .sumocfg instead of net_file/route_file (its other settings are kept)
+    :param begin: start of the episode in simulation seconds (default: the config's, else 0)
+    :param end: end of the episode (default: the config's, else begin + 3600)
+    :param delta_time: seconds between decisions
+    :param yellow_time: seconds of yellow when the green phase changes
+    :param min_green: seconds a green phase lasts at least before it may change
+    :param observation: ``"lanes"`` (per-lane state) or ``"paper"`` (the paper's two-value state)
+    :param reward: ``"paper"``, ``"queue"``, ``"pressure"`` or ``"diff-waiting-time"``
+    :param reward_weights: the paper reward's a1, b1, a2, b2
+    :param priority_lanes: traffic light id -> lane or edge ids of priority approaches (paper's Lp)
+    :param reward_scale: multiplies every reward (the paper's r_c)
+    :param signal_control: ``"agents"`` (actions set the signals) or ``"program"`` (the network's own
+        fixed-time programs run and actions are ignored: the fixed-time baseline)
+    :param backend: ``"libsumo"`` (fast, one simulation per process) or ``"traci"``
+    :param render_mode: ``"human"`` runs sumo-gui (needs backend="traci")
+    :param sumo_seed: SUMO's random seed for every episode; None draws one per episode from the
+        env's generator (seeded by ``reset(seed=...)``, which also uses its seed for that episode)
+    :param time_to_teleport: SUMO's --time-to-teleport (s); -1 disables teleporting (RESCO's setting)
+    :param record_queues: record the mean queue over the controlled lanes every simulation second
+        (``queue_history``), for evaluation
+    :param sumo_args: further SUMO options, e.g. output files
+    :param name: what to call the scenario in messages
+    """
+
+    metadata = {"name": "sb3_maddpg_traffic_v0", "render_modes": ["human"], "is_parallelizable": True}
+
+    def __init__(
+        self,
+        net_file: str | Path | None = None,
+        route_file: str | Path | Sequence[str | Path] | None = None,
+        *,
+        sumocfg: str | Path | None = None,
+        begin: int | None = None,
+        end: int | None = None,
+        delta_time: int = 5,
+        yellow_time: int = 3,
+        min_green: int = 5,
+        observation: str = "lanes",
+        reward: str = "paper",
+        reward_weights: Mapping[str, float] | None = None,
+        priority_lanes: Mapping[str, Sequence[str]] | None = None,
+        reward_scale: float = 1.0,
+        signal_control: str = "agents",
+        backend: str = "libsumo",
+        render_mode: str | None = None,
+        sumo_seed: int | None = None,
+        time_to_teleport: int = -1,
+        record_queues: bool = False,
+        sumo_args: Sequence[str] = (),
+        name: str | None = None,
+    ) -> None:
+        net, routes, cfg_begin, cfg_end = self._resolve_inputs(net_file, route_file, sumocfg)
+        self.name = name or (Path(sumocfg).stem if sumocfg else net.name.removesuffix(".net.xml"))
+        self.begin = _positive_int("begin", begin if begin is not None else (cfg_begin or 0), 0)
+        self.end = _positive_int("end", end if end is not None else (cfg_end or self.begin + 3600), 0)
+        self.delta_time = _positive_int("delta_time", delta_time, 1)
+        self.yellow_time = _positive_int("yellow_time", yellow_time, 0)
+        self.min_green = _positive_int("min_green", min_green, 0)
+        if observation not in OBSERVATIONS:
+            raise ScenarioError(f"unknown observation {observation!r}: use one of {', '.join(OBSERVATIONS)}")
+        if signal_control not in SIGNAL_CONTROL:
+            raise ScenarioError(f"unknown signal_control {signal_control!r}: use one of {', '.join(SIGNAL_CONTROL)}")
+        if render_mode not in (None, "human"):
+            raise ScenarioError(f"unsupported render_mode {render_mode!r}: use None or 'human' (sumo-gui)")
+        check_sumo_files(net, routes, self.begin, self.end)
+        self.observation_kind = observation
+        self.signal_control = signal_control
+        self.backend = backend
+        self.render_mode = render_mode
+        self.sumo_seed = sumo_seed
+        self.record_queues = record_queues
+        inputs = ["-c", str(sumocfg)] if sumocfg else ["-n", str(net)]
+        if routes and not sumocfg:
+            inputs += ["-r", ",".join(str(r) for r in routes)]
+        self._base_args = [
+            *inputs,
+            *("--begin", str(self.begin), "--end", str(self.end)),
+            *("--time-to-teleport", str(int(time_to_teleport)), "--no-step-log", "true", "--no-warnings", "true"),
+            *map(str, sumo_args),
+        ]
+        self.signals = _read_signals(tuple(self._base_args), backend, self.name)
+        self.possible_agents = [s.tls_id for s in self.signals]
+        self.agents: list[str] = []
+        self._observation_spaces = {s.tls_id: observation_space(observation, s) for s in self.signals}
+        self._action_spaces = {s.tls_id: spaces.Discrete(s.n_phases) for s in self.signals}
+
+        lanes = list(dict.fromkeys([lane for s in self.signals for lane in (*s.in_lanes, *s.out_lanes)]))
+        index = {lane: i for i, lane in enumerate(lanes)}
+        self._lanes = lanes
+        self._in_idx = [np.array([index[lane] for lane in s.in_lanes]) for s in self.signals]
+        self._out_idx = [np.array([index[lane] for lane in s.out_lanes]) for s in self.signals]
+        self._controlled = np.unique(np.concatenate(self._in_idx))
+        self.lanes: tuple[str, ...] = tuple(lanes)
+        self.in_lane_index, self.out_lane_index = self._in_idx, self._out_idx
+        self.reward_fn = RewardFunction(
+            reward, self._in_idx, self._out_idx, lane_priorities(self.signals, priority_lanes), reward_weights, reward_scale
+        )
+        self._sim: Simulation | None = None
+        self._rng = np.random.default_rng(sumo_seed)
+        self.queue_history: list[float] = []
+        self.episode_seed: int | None = None
+        self.last_readings: LaneReadings | None = None
+        self._reset_signal_state()
+
+    def _reset_signal_state(self) -> None:
+        n = len(self.signals)
+        self._phase = np.zeros(n, dtype=int)  # current green phase of each agent
+        self._next_phase = np.zeros(n, dtype=int)  # the green that follows the running yellow
+        self._yellow_until = np.full(n, -np.inf)
+        self._green_since = np.full(n, float(self.begin))
+
+    @staticmethod
+    def _resolve_inputs(net_file, route_file, sumocfg) -> tuple[Path, tuple[Path, ...], float | None, float | None]:
+        if sumocfg is not None:
+            if net_file is not None or route_file is not None:
+                raise ScenarioError("give either sumocfg or net_file/route_file, not both")
+            return read_sumocfg(Path(sumocfg))
+        if net_file is None or route_file is None:
+            raise ScenarioError("a traffic env needs net_file and route_file (or sumocfg, or a scenario name)")
+        routes = [route_file] if isinstance(route_file, (str, Path)) else list(route_file)
+        return Path(net_file), tuple(Path(r) for r in routes), None, None
+
+    # -- PettingZoo API -------------------------------------------------------------------------
+
+    def observation_space(self, agent: str) -> spaces.Box:
+        return self._observation_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Discrete:
+        return self._action_spaces[agent]
+
+    @property
+    def sim_time(self) -> float:
+        """Current simulation time (s)."""
+        return float(self._api.simulation.getTime())
+
+    @property
+    def phases(self) -> np.ndarray:
+        """Index of each agent's current green phase (the last one, during a yellow)."""
+        return self._phase.copy()
+
+    @property
+    def _api(self) -> Any:
+        if self._sim is None or not self._sim.running:
+            raise SimulationError(f"{self.name}: the simulation is not running; call reset() first")
+        return self._sim.api
+
+    def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[dict, dict]:
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+        self.episode_seed = int(
+            seed if seed is not None else self.sumo_seed if self.sumo_seed is not None else self._rng.integers(2**31 - 1)
+        )
+        self.close()
+        self._sim = Simulation(
+            [*self._base_args, "--seed", str(self.episode_seed)],
+            backend=self.backend,
+            use_gui=self.render_mode == "human",
+            name=self.name,
+        )
+        api = self._sim.start()
+        try:
+            for lane in self._lanes:
+                api.lane.subscribe(lane, [VEH_NUMBER, VEH_HALTING, WAITING_TIME])
+            self._reset_signal_state()
+            if self.signal_control == "agents":
+                for s in self.signals:
+                    api.trafficlight.setRedYellowGreenState(s.tls_id, s.green_states[0])
+            else:
+                self._read_program_phases()
+            readings = self._read_lanes()
+        except SUMO_ERRORS as exc:
+            raise self._failure(exc) from None
+        self.reward_fn.reset(readings)
+        self.queue_history = []
+        self.agents = list(self.possible_agents)
+        return self._observe(readings), {a: {} for a in self.agents}
+
+    def step(self, actions: Mapping[str, int]) -> tuple[dict, dict, dict, dict, dict]:
+        if not self.agents:
+            raise SimulationError(f"{self.name}: the episode is over; call reset() to start a new one")
+        chosen = self._check_actions(actions)
+        try:
+            now = self.sim_time
+            if self.signal_control == "agents":
+                self._apply(chosen, now)
+            self._advance(now, min(now + self.delta_time, self.end))
+            readings = self._read_lanes()
+        except SUMO_ERRORS as exc:
+            raise self._failure(exc) from None
+        rewards = self.reward_fn(readings)
+        obs = self._observe(readings)
+        done = self.sim_time >= self.end
+        agents = self.agents
+        if done:
+            self.agents = []
+        return (
+            obs,
+            {a: float(r) for a, r in zip(agents, rewards)},
+            {a: False for a in agents},
+            {a: done for a in agents},
+            {a: {} for a in agents},
+        )
+
+    def render(self) -> None:
+        """sumo-gui renders by itself when ``render_mode="human"``."""
+
+    def close(self) -> None:
+        """Close the simulation (idempotent); SUMO writes its output files now."""
+        sim = getattr(self, "_sim", None)  # absent when __init__ failed
+        if sim is not None:
+            sim.close()
+            self._sim = None
+
+    def __del__(self) -> None:
+        self.close()
+
+    # -- internals --------------------------------------------------------------------------------
+
+    def _failure(self, exc: BaseException) -> SimulationError:
+        time = "start-up"
+        try:
+            time = f"t={self._sim.api.simulation.getTime():g} s" if self._sim and self._sim.running else time
+        except SUMO_ERRORS:
+            pass
+        self.close()
+        return SimulationError(f"{self.name}: SUMO failed at {time}: {' '.join(str(exc).split())}")
+
+    def _check_actions(self, actions: Mapping[str, int]) -> np.ndarray:
+        missing = set(self.agents) - set(actions)
+        if missing:
+            raise ValueError(f"actions are missing for agent(s) {', '.join(sorted(missing))}")
+        chosen = np.array([int(actions[a]) for a in self.possible_agents])
+        for a, s, value in zip(self.possible_agents, self.signals, chosen):
+            if not 0 <= value < s.n_phases:
+                raise ValueError(f"action {value} for traffic light {a!r} is out of range: it has {s.n_phases} green phases")
+        return chosen
+
+    def _apply(self, chosen: np.ndarray, now: float) -> None:
+        api = self._api
+        can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
+        for i in np.flatnonzero(can_switch & (chosen != self._phase)):
+            s = self.signals[i]
+            if self.yellow_time > 0:
+                api.trafficlight.setRedYellowGreenState(
+                    s.tls_id, yellow_state(s.green_states[self._phase[i]], s.green_states[chosen[i]])
+                )
+                self._yellow_until[i] = now + self.yellow_time
+                self._next_phase[i] = chosen[i]
+            else:
+                api.trafficlight.setRedYellowGreenState(s.tls_id, s.green_states[chosen[i]])
+                self._phase[i] = chosen[i]
+                self._green_since[i] = now
+
+    def _advance(self, now: float, target: float) -> None:
+        """Simulate up to ``target``, ending yellows on time; one second at a time when recording queues."""
+        api = self._api
+        if self.record_queues:
+            stops = np.arange(now + 1, target + 1)
+        else:
+            due = self._yellow_until[(self._yellow_until > now) & (self._yellow_until < target)]
+            stops = np.append(np.unique(due), target)
+        for t in stops:
+            api.simulationStep(float(t))
+            ending = np.flatnonzero(self._yellow_until == t)
+            for i in ending:
+                s = self.signals[i]
+                api.trafficlight.setRedYellowGreenState(s.tls_id, s.green_states[self._next_phase[i]])
+                self._phase[i] = self._next_phase[i]
+                self._green_since[i] = t
+            if self.record_queues:
+                halting = self._lane_values(VEH_HALTING)
+                self.queue_history.append(float(halting[self._controlled].mean()))
+        if self.signal_control == "program":
+            self._read_program_phases()
+
+    def _read_program_phases(self) -> None:
+        for i, s in enumerate(self.signals):
+            state = self._api.trafficlight.getRedYellowGreenState(s.tls_id)
+            if state in s.green_states:
+                self._phase[i] = s.green_states.index(state)
+
+    def _lane_values(self, var: int) -> np.ndarray:
+        results = self._api.lane.getAllSubscriptionResults()
+        return np.array([results[lane][var] for lane in self._lanes], dtype=np.float64)
+
+    def _read_lanes(self) -> LaneReadings:
+        api = self._api
+        results = api.lane.getAllSubscriptionResults()
+        values = np.array([[r[VEH_NUMBER], r[VEH_HALTING], r[WAITING_TIME]] for r in map(results.__getitem__, self._lanes)])
+        first_wait = np.zeros(len(self._lanes))
+        # Only a halting vehicle has a waiting time, so lanes without one need no look-up.
+        for i in np.flatnonzero(values[:, 1] > 0):
+            front = api.lane.getLastStepVehicleIDs(self._lanes[i])[-1]  # SUMO lists the front vehicle last
+            first_wait[i] = api.vehicle.getWaitingTime(front)
+        self.last_readings = LaneReadings(values[:, 0], values[:, 1], values[:, 2], first_wait)
+        return self.last_readings
+
+    def _observe(self, readings: LaneReadings) -> dict[str, np.ndarray]:
+        now = self.sim_time
+        can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
+        return {
+            s.tls_id: observe(self.observation_kind, s, self._in_idx[i], readings, int(self._phase[i]), bool(can_switch[i]))
+            for i, s in enumerate(self.signals)
+        }
+
+    def pending_depart_delays(self) -> np.ndarray:
+        """Delays so far of the vehicles that are due but could not enter the network yet (s)."""
+        api = self._api
+        return np.array([api.vehicle.getDepartDelay(v) for v in api.simulation.getPendingVehicles()], dtype=np.float64)

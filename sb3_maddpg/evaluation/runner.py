@@ -1,0 +1,86 @@
+"""Play one evaluation episode with any controller and measure it with SUMO's own outputs."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from sb3_maddpg.controllers import CONTROLLERS, RandomController
+from sb3_maddpg.envs.joint_env import make_env
+from sb3_maddpg.evaluation.metrics import episode_metrics, read_teleports, read_tripinfo
+
+
+class Predictor(Protocol):
+    """Anything with SB3's ``predict``: a trained model or a rule-based controller."""
+
+    def predict(
+        self, observation: np.ndarray, state: Any = None, episode_start: Any = None, deterministic: bool = True
+    ) -> Any:
+        """Actions for an observation."""
+
+
+def controller_names() -> list[str]:
+    """Names of the rule-based controllers."""
+    return list(CONTROLLERS)
+
+
+def _signal_control(controller: str | Predictor) -> str:
+    if isinstance(controller, str):
+        return CONTROLLERS[controller].signal_control if controller in CONTROLLERS else "agents"
+    return getattr(controller, "signal_control", "agents")
+
+
+def _build_controller(controller: str | Predictor, env: Any, seed: int) -> Predictor:
+    if not isinstance(controller, str):
+        return controller
+    if controller == "random":
+        return RandomController(env, seed=seed)
+    if controller in CONTROLLERS:
+        return CONTROLLERS[controller](env)
+    from sb3_maddpg.evaluation.models import load_model
+
+    return load_model(controller, env)
+
+
+def evaluate(
+    controller: str | Predictor,
+    scenario: str | None = None,
+    *,
+    seed: int = 0,
+    env_kwargs: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Play one episode and return its metrics (see :mod:`sb3_maddpg.evaluation.metrics`).
+
+    :param controller: ``"fixed"``, ``"max-pressure"``, ``"random"``, a saved model's path, or any
+        object with SB3's ``predict`` (its ``signal_control`` attribute, if any, is honoured)
+    :param scenario: a catalogue scenario, or None with ``net_file``/``route_file`` in env_kwargs
+    :param seed: the episode's seed (SUMO's seed, and the random controller's)
+    :param env_kwargs: further arguments of :func:`sb3_maddpg.make_env` (preset, begin, end, ...)
+    """
+    kwargs = dict(env_kwargs or {})
+    with tempfile.TemporaryDirectory(prefix="sb3_maddpg_eval_") as tmp:
+        tripinfo, stats = Path(tmp) / "tripinfo.xml", Path(tmp) / "statistics.xml"
+        outputs = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]
+        outputs += ["--statistic-output", str(stats)]
+        kwargs["sumo_args"] = [*kwargs.get("sumo_args", ()), *outputs]
+        kwargs.setdefault("signal_control", _signal_control(controller))
+        env = make_env(scenario, record_queues=True, **kwargs)
+        try:
+            policy = _build_controller(controller, env, seed)
+            obs, _ = env.reset(seed=seed)
+            done = False
+            while not done:
+                action, _ = policy.predict(obs, deterministic=True)
+                obs, _, terminated, truncated, _ = env.step(action)
+                done = terminated or truncated
+            traffic = env.parallel_env
+            pending = traffic.pending_depart_delays()
+            queue = list(traffic.queue_history)
+        finally:
+            env.close()  # SUMO writes tripinfo and statistics on close
+        metrics = episode_metrics(read_tripinfo(tripinfo), pending, queue, read_teleports(stats), traffic.begin, traffic.end)
+    label = controller if isinstance(controller, str) else type(controller).__name__
+    return {"scenario": scenario or traffic.name, "controller": label, "seed": seed, **metrics}

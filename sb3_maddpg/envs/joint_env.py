@@ -39,22 +39,15 @@ class JointTrafficEnv(gym.Env):
         self.action_space = gym.spaces.MultiDiscrete(list(self.agent_layout.n_actions))
         self.render_mode = parallel_env.render_mode
 
-    def _join(self, obs: dict[str, np.ndarray]) -> np.ndarray:
-        return np.concatenate([obs[a] for a in self.agent_layout.agent_ids]).astype(np.float32)
-
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed)
-        obs, _ = self.parallel_env.reset(seed=seed, options=options)
-        return self._join(obs), {"sim_time": self.parallel_env.sim_time}
+        obs = self.parallel_env.reset_joint(seed=seed, options=options)
+        return obs, {"sim_time": self.parallel_env.sim_time}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
-        action = np.asarray(action).reshape(-1)
-        if action.shape[0] != self.agent_layout.n_agents:
-            raise ValueError(f"expected {self.agent_layout.n_agents} actions (one per traffic light), got {action.shape[0]}")
-        obs, rewards, terms, truncs, _ = self.parallel_env.step(dict(zip(self.agent_layout.agent_ids, action.tolist())))
-        agent_rewards = np.array([rewards[a] for a in self.agent_layout.agent_ids], dtype=np.float64)
+        obs, agent_rewards, done = self.parallel_env.step_joint(action)
         info = {"agent_rewards": agent_rewards, "sim_time": self.parallel_env.sim_time}
-        return self._join(obs), float(agent_rewards.sum()), any(terms.values()), any(truncs.values()), info
+        return obs, float(agent_rewards.sum()), False, done, info
 
     def close(self) -> None:
         self.parallel_env.close()

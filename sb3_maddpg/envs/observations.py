@@ -12,6 +12,8 @@ Every value is clipped to [0, 1] so the observation always lies inside its space
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,34 +61,58 @@ def observation_space(kind: str, layout: SignalLayout) -> spaces.Box:
     return spaces.Box(0.0, 1.0, shape=(observation_size(kind, layout),), dtype=np.float32)
 
 
-def observe(
-    kind: str, layout: SignalLayout, lanes: np.ndarray, readings: LaneReadings, phase: int, can_switch: bool
-) -> np.ndarray:
-    """One agent's observation.
+class ObservationFunction:
+    """Computes all agents' observations at once, as one joint vector in agent order.
 
     :param kind: ``"paper"`` or ``"lanes"``
-    :param layout: the agent's traffic light
-    :param lanes: indices of the light's incoming lanes in the readings
-    :param readings: the current lane readings
-    :param phase: index of the current green phase
-    :param can_switch: whether the minimum green has elapsed and no yellow is running
+    :param layouts: the agents' traffic lights
+    :param in_lanes: per agent, indices of its incoming lanes in the readings
+    :param n_lanes: number of lanes in the readings
     """
-    first_wait = readings.first_wait[lanes]
-    volume = readings.vehicles[lanes]
-    if kind == "paper":
-        obs = np.array(
-            [first_wait.sum() / (WAIT_SCALE_S * len(lanes)), volume.sum() / layout.lane_capacity.sum()], dtype=np.float32
-        )
-    else:
-        one_hot = np.zeros(layout.n_phases, dtype=np.float32)
-        one_hot[phase] = 1.0
-        obs = np.concatenate(
+
+    def __init__(self, kind: str, layouts: Sequence[SignalLayout], in_lanes: Sequence[np.ndarray], n_lanes: int) -> None:
+        self.kind = kind
+        self.sizes = [observation_size(kind, s) for s in layouts]
+        bounds = np.cumsum([0, *self.sizes])
+        self.slices = [slice(int(a), int(b)) for a, b in itertools.pairwise(bounds)]
+        self._capacity = np.ones(n_lanes)
+        for s, idx in zip(layouts, in_lanes):
+            self._capacity[idx] = s.lane_capacity
+        self._in_cat = np.concatenate(in_lanes)
+        self._starts = np.cumsum([0, *[len(i) for i in in_lanes[:-1]]])
+        self._n_in = np.array([len(i) for i in in_lanes], dtype=np.float64)
+        self._capacity_sum = np.add.reduceat(self._capacity[self._in_cat], self._starts)
+        n_phases = [s.n_phases for s in layouts]
+        self._phase_offset = np.cumsum([0, *n_phases[:-1]])
+        # For "lanes": the joint vector gathers from [first_wait | volume | queue | phase one-hots | flags].
+        phase_base, flag_base = 3 * n_lanes, 3 * n_lanes + sum(n_phases)
+        self._gather = np.concatenate(
             [
-                first_wait / WAIT_SCALE_S,
-                volume / layout.lane_capacity,
-                readings.halting[lanes] / layout.lane_capacity,
-                one_hot,
-                [float(can_switch)],
+                np.concatenate([idx, n_lanes + idx, 2 * n_lanes + idx, phase_base + off + np.arange(p), [flag_base + i]])
+                for i, (idx, off, p) in enumerate(zip(in_lanes, self._phase_offset, n_phases))
             ]
-        ).astype(np.float32)
-    return np.clip(obs, 0.0, 1.0)
+        ).astype(int)
+        self._features = np.zeros(flag_base + len(layouts))
+
+    def __call__(self, readings: LaneReadings, phases: np.ndarray, can_switch: np.ndarray) -> np.ndarray:
+        """The joint observation.
+
+        :param readings: the current lane readings
+        :param phases: each agent's current green phase index
+        :param can_switch: whether each agent's minimum green has elapsed and no yellow is running
+        """
+        if self.kind == "paper":
+            wait = np.add.reduceat(readings.first_wait[self._in_cat], self._starts) / (WAIT_SCALE_S * self._n_in)
+            volume = np.add.reduceat(readings.vehicles[self._in_cat], self._starts) / self._capacity_sum
+            obs = np.stack([wait, volume], axis=1).reshape(-1)
+        else:
+            n = len(self._capacity)
+            f = self._features
+            f[:n] = readings.first_wait / WAIT_SCALE_S
+            f[n : 2 * n] = readings.vehicles / self._capacity
+            f[2 * n : 3 * n] = readings.halting / self._capacity
+            f[3 * n : -len(phases)] = 0.0
+            f[3 * n + self._phase_offset + phases] = 1.0
+            f[-len(phases) :] = can_switch
+            obs = f[self._gather]
+        return np.clip(obs, 0.0, 1.0).astype(np.float32)

@@ -103,18 +103,21 @@ class RewardFunction:
         self.weights = {**PAPER_DEFAULTS, **(weights or {})}
         check_paper_weights(**self.weights)
         self.kind = kind
-        self.in_lanes = list(in_lanes)
-        self.out_lanes = list(out_lanes)
-        self.lane_weights = [np.where(p, self.weights["a2"], self.weights["b2"]) for p in priority]
+        self._in_cat, self._in_starts = np.concatenate(in_lanes), np.cumsum([0, *[len(i) for i in in_lanes[:-1]]])
+        self._out_cat, self._out_starts = np.concatenate(out_lanes), np.cumsum([0, *[len(i) for i in out_lanes[:-1]]])
+        self._lane_weights = np.concatenate([np.where(p, self.weights["a2"], self.weights["b2"]) for p in priority])
         self.scale = float(scale)
-        self._last_wait = np.zeros(len(self.in_lanes))
+        self._last_wait = np.zeros(len(in_lanes))
+
+    def _per_agent(self, values: np.ndarray) -> np.ndarray:
+        return np.add.reduceat(values[self._in_cat], self._in_starts)
 
     def reset(self, readings: LaneReadings) -> None:
         """Start a new episode from these readings.
 
         :param readings: the lane readings at the episode's start
         """
-        self._last_wait = np.array([readings.waiting[idx].sum() for idx in self.in_lanes])
+        self._last_wait = self._per_agent(readings.waiting)
 
     def __call__(self, readings: LaneReadings) -> np.ndarray:
         """Rewards of all agents, in agent order.
@@ -122,20 +125,16 @@ class RewardFunction:
         :param readings: the lane readings after the decision
         """
         if self.kind == "paper":
-            a1, b1 = self.weights["a1"], self.weights["b1"]
-            r = [
-                -a1 * float(w @ readings.halting[idx]) - b1 * float(w @ readings.waiting[idx])
-                for idx, w in zip(self.in_lanes, self.lane_weights)
-            ]
+            w = self._lane_weights
+            queue = np.add.reduceat(w * readings.halting[self._in_cat], self._in_starts)
+            wait = np.add.reduceat(w * readings.waiting[self._in_cat], self._in_starts)
+            r = -self.weights["a1"] * queue - self.weights["b1"] * wait
         elif self.kind == "queue":
-            r = [-float(readings.halting[idx].sum()) for idx in self.in_lanes]
+            r = -self._per_agent(readings.halting)
         elif self.kind == "pressure":
-            r = [
-                float(readings.vehicles[out].sum() - readings.vehicles[inc].sum())
-                for inc, out in zip(self.in_lanes, self.out_lanes)
-            ]
+            r = np.add.reduceat(readings.vehicles[self._out_cat], self._out_starts) - self._per_agent(readings.vehicles)
         else:
-            wait = np.array([readings.waiting[idx].sum() for idx in self.in_lanes])
-            r = list((self._last_wait - wait) / 100.0)
+            wait = self._per_agent(readings.waiting)
+            r = (self._last_wait - wait) / 100.0
             self._last_wait = wait
         return np.asarray(r, dtype=np.float64) * self.scale

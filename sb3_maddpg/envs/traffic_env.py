@@ -12,7 +12,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from sb3_maddpg.envs.errors import ScenarioError, SimulationError
-from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, observation_space, observe
+from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction, observation_space
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
 from sb3_maddpg.envs.signals import SignalLayout, yellow_state
@@ -155,6 +155,8 @@ class TrafficSignalEnv(ParallelEnv):
         self._controlled = np.unique(np.concatenate(self._in_idx))
         self.lanes: tuple[str, ...] = tuple(lanes)
         self.in_lane_index, self.out_lane_index = self._in_idx, self._out_idx
+        self.observe = ObservationFunction(observation, self.signals, self._in_idx, len(lanes))
+        self._n_phases = np.array([s.n_phases for s in self.signals])
         self.reward_fn = RewardFunction(
             reward, self._in_idx, self._out_idx, lane_priorities(self.signals, priority_lanes), reward_weights, reward_scale
         )
@@ -208,6 +210,32 @@ class TrafficSignalEnv(ParallelEnv):
         return self._sim.api
 
     def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[dict, dict]:
+        obs = self.reset_joint(seed, options)
+        return self._split(obs), {a: {} for a in self.agents}
+
+    def step(self, actions: Mapping[str, int]) -> tuple[dict, dict, dict, dict, dict]:
+        missing = set(self.agents) - set(actions)
+        if missing:
+            raise ValueError(f"actions are missing for agent(s) {', '.join(sorted(missing))}")
+        agents = self.agents
+        obs, rewards, done = self.step_joint(np.array([actions[a] for a in self.possible_agents]))
+        return (
+            self._split(obs),
+            {a: float(r) for a, r in zip(agents, rewards)},
+            {a: False for a in agents},
+            {a: done for a in agents},
+            {a: {} for a in agents},
+        )
+
+    def _split(self, joint_obs: np.ndarray) -> dict[str, np.ndarray]:
+        return {a: joint_obs[sl].copy() for a, sl in zip(self.possible_agents, self.observe.slices)}
+
+    def reset_joint(self, seed: int | None = None, options: dict | None = None) -> np.ndarray:
+        """Start an episode; return the joint observation (all agents' observations, agent order).
+
+        :param seed: seed of this episode's SUMO run and of the env's generator
+        :param options: unused
+        """
         if seed is not None:
             self._rng = np.random.default_rng(seed)
         self.episode_seed = int(
@@ -236,9 +264,15 @@ class TrafficSignalEnv(ParallelEnv):
         self.reward_fn.reset(readings)
         self.queue_history = []
         self.agents = list(self.possible_agents)
-        return self._observe(readings), {a: {} for a in self.agents}
+        return self._observe(readings)
 
-    def step(self, actions: Mapping[str, int]) -> tuple[dict, dict, dict, dict, dict]:
+    def step_joint(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+        """Apply one green-phase index per agent (agent order) and simulate ``delta_time`` seconds.
+
+        Returns the joint observation, the agents' rewards and whether the episode has ended.
+
+        :param actions: one green-phase index per agent
+        """
         if not self.agents:
             raise SimulationError(f"{self.name}: the episode is over; call reset() to start a new one")
         chosen = self._check_actions(actions)
@@ -253,16 +287,9 @@ class TrafficSignalEnv(ParallelEnv):
         rewards = self.reward_fn(readings)
         obs = self._observe(readings)
         done = self.sim_time >= self.end
-        agents = self.agents
         if done:
             self.agents = []
-        return (
-            obs,
-            {a: float(r) for a, r in zip(agents, rewards)},
-            {a: False for a in agents},
-            {a: done for a in agents},
-            {a: {} for a in agents},
-        )
+        return obs, rewards, done
 
     def render(self) -> None:
         """sumo-gui renders by itself when ``render_mode="human"``."""
@@ -288,14 +315,20 @@ class TrafficSignalEnv(ParallelEnv):
         self.close()
         return SimulationError(f"{self.name}: SUMO failed at {time}: {' '.join(str(exc).split())}")
 
-    def _check_actions(self, actions: Mapping[str, int]) -> np.ndarray:
-        missing = set(self.agents) - set(actions)
-        if missing:
-            raise ValueError(f"actions are missing for agent(s) {', '.join(sorted(missing))}")
-        chosen = np.array([int(actions[a]) for a in self.possible_agents])
-        for a, s, value in zip(self.possible_agents, self.signals, chosen):
-            if not 0 <= value < s.n_phases:
-                raise ValueError(f"action {value} for traffic light {a!r} is out of range: it has {s.n_phases} green phases")
+    def _check_actions(self, actions: np.ndarray) -> np.ndarray:
+        chosen = np.asarray(actions).reshape(-1)
+        if chosen.shape[0] != len(self.signals):
+            raise ValueError(f"expected {len(self.signals)} actions (one per traffic light), got {chosen.shape[0]}")
+        if not np.all(np.mod(chosen, 1) == 0):
+            raise ValueError(f"actions must be whole green-phase indices, got {chosen}")
+        chosen = chosen.astype(np.int64)
+        bad = np.flatnonzero((chosen < 0) | (chosen >= self._n_phases))
+        if len(bad):
+            i = bad[0]
+            raise ValueError(
+                f"action {chosen[i]} for traffic light {self.possible_agents[i]!r} is out of range: "
+                f"it has {self._n_phases[i]} green phases (0-{self._n_phases[i] - 1})"
+            )
         return chosen
 
     def _apply(self, chosen: np.ndarray, now: float) -> None:
@@ -358,13 +391,10 @@ class TrafficSignalEnv(ParallelEnv):
         self.last_readings = LaneReadings(values[:, 0], values[:, 1], values[:, 2], first_wait)
         return self.last_readings
 
-    def _observe(self, readings: LaneReadings) -> dict[str, np.ndarray]:
+    def _observe(self, readings: LaneReadings) -> np.ndarray:
         now = self.sim_time
         can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
-        return {
-            s.tls_id: observe(self.observation_kind, s, self._in_idx[i], readings, int(self._phase[i]), bool(can_switch[i]))
-            for i, s in enumerate(self.signals)
-        }
+        return self.observe(readings, self._phase, can_switch)
 
     def pending_depart_delays(self) -> np.ndarray:
         """Delays so far of the vehicles that are due but could not enter the network yet (s)."""

@@ -25,7 +25,6 @@ import math
 import os
 import random
 import re
-import shutil
 import subprocess
 import tempfile
 from collections.abc import Sequence
@@ -35,6 +34,8 @@ from typing import Any
 import sumo
 import sumolib
 import yaml
+
+from sb3_maddpg.envs.sumo import sumo_binary
 
 # --- paper constants (imperial units from the paper, converted to SI) -----------------------------------------------
 MPH = 0.44704  # m/s per mile/h
@@ -127,26 +128,6 @@ TINY_DEFAULTS: dict[str, Any] = {
 
 
 # --- SUMO helpers ----------------------------------------------------------------------------------------------------
-def sumo_home() -> Path:
-    """Return the SUMO installation directory of the ``eclipse-sumo`` wheel (not the ``SUMO_HOME`` variable)."""
-    return Path(sumo.SUMO_HOME)
-
-
-def sumo_binary(name: str) -> str:
-    """Path of a SUMO executable (``sumo``, ``netconvert``, ``netgenerate``, ...).
-
-    :param name: executable name without extension.
-    :return: the path inside the ``eclipse-sumo`` wheel, or the one found on ``PATH`` as a fallback.
-    """
-    candidate = sumo_home() / "bin" / name
-    if candidate.exists():
-        return str(candidate)
-    found = shutil.which(name)
-    if found is None:
-        raise FileNotFoundError(f"SUMO binary {name!r} not found under {candidate.parent} nor on PATH")
-    return found
-
-
 def sumo_version() -> str:
     """Version string of the SUMO installation used to build the networks (e.g. ``1.28.0``)."""
     out = subprocess.run([sumo_binary("netconvert"), "--version"], capture_output=True, text=True, check=True).stdout
@@ -155,7 +136,7 @@ def sumo_version() -> str:
 
 
 def _run(cmd: Sequence[str]) -> None:
-    env = dict(os.environ, SUMO_HOME=str(sumo_home()))
+    env = dict(os.environ, SUMO_HOME=str(sumo.SUMO_HOME))
     proc = subprocess.run(list(cmd), capture_output=True, text=True, env=env)
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}")

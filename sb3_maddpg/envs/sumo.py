@@ -38,15 +38,16 @@ _active_libsumo: Simulation | None = None
 _labels = itertools.count()
 
 
-def sumo_binary(gui: bool = False) -> str:
-    """Path of the ``sumo`` (or ``sumo-gui``) binary of the installed eclipse-sumo wheel.
+def sumo_binary(name: str = "sumo") -> str:
+    """Path of a SUMO program (``sumo``, ``sumo-gui``, ``netconvert``, ...) of the eclipse-sumo wheel.
 
-    :param gui: return sumo-gui instead of sumo
+    The wheel knows its own location, so no SUMO_HOME needs to be set.
+
+    :param name: the program's name
     """
-    name = "sumo-gui" if gui else "sumo"
     path = Path(sumo.SUMO_HOME) / "bin" / name
     if not path.exists():
-        raise SimulationError(f"{name} was not found at {path}: reinstall the eclipse-sumo package")
+        raise SimulationError(f"SUMO's {name} was not found at {path}: reinstall the eclipse-sumo package")
     return str(path)
 
 
@@ -135,7 +136,7 @@ class Simulation:
         self._label = f"sb3_maddpg_{os.getpid()}_{next(_labels)}"
         port = traci.getFreeSocketPort()
         err = tempfile.TemporaryFile()
-        cmd = [sumo_binary(self.use_gui), *self.args, "--remote-port", str(port)]
+        cmd = [sumo_binary("sumo-gui" if self.use_gui else "sumo"), *self.args, "--remote-port", str(port)]
         if self.use_gui:
             cmd += ["--start", "--quit-on-end"]
         self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err)

@@ -1,4 +1,4 @@
-"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``."""
+"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``, ``train``."""
 
 from __future__ import annotations
 
@@ -80,6 +80,24 @@ def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
         console.print(f"wrote {path}")
 
 
+def cmd_train(args: argparse.Namespace, console: Console) -> None:
+    from sb3_maddpg.training import train
+
+    model = train(
+        args.algo,
+        args.scenario,
+        args.out,
+        config_file=args.config,
+        config_key=args.config_key,
+        timesteps=args.timesteps,
+        seed=args.seed,
+        progress_bar=not args.no_progress,
+        verbose=args.verbose,
+    )
+    console.print(f"saved {model} (config.yml, learning_curve.csv and tensorboard/ beside it)")
+    console.print(f"evaluate it: sb3-maddpg evaluate --scenario {args.scenario} --controller {model}")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``sb3-maddpg``."""
     parser = argparse.ArgumentParser(prog="sb3-maddpg", description=__doc__)
@@ -100,6 +118,18 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
     ev.add_argument("--json", help="also write the metrics and the per-minute series to this JSON file")
     ev.set_defaults(func=cmd_evaluate)
+
+    tr = sub.add_parser("train", help="train a learner on a scenario and save it")
+    tr.add_argument("--algo", default="maddpg", help="the learner (default maddpg)")
+    tr.add_argument("--scenario", required=True, help="a catalogue scenario (see `sb3-maddpg scenarios`)")
+    tr.add_argument("-c", "--config", help="hyperparameter YAML in rl-zoo format (default: configs/<algo>.yml)")
+    tr.add_argument("--config-key", help="entry of the YAML to use (default: the scenario's, e.g. `paper` for Table 1)")
+    tr.add_argument("--timesteps", type=int, help="override the config's n_timesteps")
+    tr.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    tr.add_argument("--out", required=True, help="output folder (model.zip, config.yml, learning_curve.csv, tensorboard/)")
+    tr.add_argument("--no-progress", action="store_true", help="no progress bar")
+    tr.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (0, 1, 2)")
+    tr.set_defaults(func=cmd_train)
     return parser
 
 

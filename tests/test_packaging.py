@@ -20,4 +20,5 @@ def test_wheel_contains_scenarios(tmp_path: Path) -> None:
         assert f"sb3_maddpg/scenarios/{scenario}/net.net.xml" in names
         assert f"sb3_maddpg/scenarios/{scenario}/routes.rou.xml" in names
     assert "sb3_maddpg/version.txt" in names
+    assert "sb3_maddpg/configs/maddpg.yml" in names
     assert not any(n.startswith("envs/") for n in names), "no top-level envs package may be installed"

@@ -19,6 +19,7 @@ from typing import Any
 
 import yaml
 
+from sb3_maddpg.common.utils import data_dir
 from sb3_maddpg.envs.errors import ScenarioError
 
 # Decision interval, yellow time and minimum green (s) of the two presets; scenarios may override.
@@ -85,17 +86,10 @@ def _sumo_rl_nets() -> Path:
     return Path(next(iter(spec.submodule_search_locations))) / "nets"
 
 
-def catalogue_dir() -> Path:
-    """The folder of the scenario catalogue: installed as sb3_maddpg/scenarios, envs/ in a checkout."""
-    package = Path(__file__).resolve().parents[1]
-    installed = package / "scenarios"
-    return installed if installed.is_dir() else package.parent / "envs"
-
-
 @functools.cache
 def catalogue() -> dict[str, Scenario]:
     """All scenarios of the catalogue, by name."""
-    root = catalogue_dir()
+    root = data_dir("scenarios", "envs")
     entries = yaml.safe_load((root / "scenarios.yml").read_text())
     scenarios = {}
     for name, entry in entries.items():

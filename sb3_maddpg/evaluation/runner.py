@@ -61,6 +61,10 @@ def evaluate(
     :param env_kwargs: further arguments of :func:`sb3_maddpg.make_env` (preset, begin, end, ...)
     """
     kwargs = dict(env_kwargs or {})
+    if isinstance(controller, str) and controller not in CONTROLLERS:
+        from sb3_maddpg.evaluation.models import model_env_kwargs
+
+        kwargs = {**model_env_kwargs(controller), **kwargs}  # evaluate under the settings it was trained with
     with tempfile.TemporaryDirectory(prefix="sb3_maddpg_eval_") as tmp:
         tripinfo, stats = Path(tmp) / "tripinfo.xml", Path(tmp) / "statistics.xml"
         outputs = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]

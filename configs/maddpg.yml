@@ -1,0 +1,28 @@
+# MADDPG hyperparameters (rl-zoo format). `default` applies to every scenario; a scenario's entry
+# (its name or its gymnasium id) updates it. `paper` is the paper's Table 1, exactly:
+#   sb3-maddpg train --algo maddpg --scenario paper-standin --config-key paper --out runs/paper
+# The class defaults are Table 1 as well, so an empty entry trains the paper's configuration.
+
+default:
+  n_timesteps: 36000
+  policy: MlpPolicy
+
+paper:
+  n_timesteps: 3600000  # 1,000 episodes of 3,600 one-second steps, as in the paper
+  buffer_size: 100000
+  batch_size: 512
+  gamma: 0.95
+  tau: 0.01
+  learning_rate: !!float 1e-3
+  reward_scale: 1.0
+  noise_std: 0.01
+  train_freq: 1
+  gradient_steps: 1
+  max_grad_norm: 1.0
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  env_kwargs:
+    preset: paper
+
+tiny:
+  n_timesteps: 3000
+  learning_starts: 300

@@ -1,0 +1,123 @@
+"""Hyperparameters in rl-zoo's YAML format: ``configs/<algo>.yml``.
+
+Top-level keys are scenario names or gymnasium ids (``cologne8`` or ``sb3_maddpg/cologne8-v0``),
+plus ``default``, whose values every scenario starts from. Each entry holds the algorithm's
+constructor arguments and rl-zoo's special keys: ``n_timesteps``, ``policy``, ``policy_kwargs``
+(a Python expression in a string, as rl-zoo writes it), ``env_kwargs`` and ``n_envs``. A learning
+rate may be ``lin_<value>`` (linear decay to 0, as in rl-zoo). Unknown keys are an error that
+names them and the closest valid key.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import inspect
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import torch as th
+import yaml
+from stable_baselines3.common.utils import LinearSchedule
+
+SPECIAL_KEYS = {"n_timesteps": int, "policy": str, "policy_kwargs": (str, dict), "env_kwargs": dict, "n_envs": int}
+# Constructor arguments the training run sets itself.
+RESERVED = {"env", "seed", "tensorboard_log", "verbose", "device", "_init_setup_model"}
+
+
+class ConfigError(ValueError):
+    """A hyperparameter file or entry that cannot be used."""
+
+
+def allowed_keys(algo_class: type) -> set[str]:
+    """Keys an entry for this algorithm may hold.
+
+    :param algo_class: the SB3 algorithm class
+    """
+    params = set(inspect.signature(algo_class.__init__).parameters) - {"self", "args", "kwargs"}
+    return (params - RESERVED) | set(SPECIAL_KEYS)
+
+
+def load_file(path: str | Path) -> dict[str, Any]:
+    """Read a hyperparameter file.
+
+    :param path: the YAML file
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"hyperparameter file {path} does not exist")
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"hyperparameter file {path} is not valid YAML: {' '.join(str(exc).split())}") from None
+    if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
+        raise ConfigError(f"hyperparameter file {path} must map scenario names (and `default`) to dictionaries")
+    return data
+
+
+def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
+    """Raise a ConfigError naming any unknown key (with the closest valid one) or a wrongly typed special key.
+
+    :param entry: one scenario's hyperparameters
+    :param algo_class: the algorithm they are for
+    :param where: the file and key, for the message
+    """
+    valid = allowed_keys(algo_class)
+    for key, value in entry.items():
+        if key not in valid:
+            close = difflib.get_close_matches(key, sorted(valid), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise ConfigError(f"{where}: unknown key {key!r} for {algo_class.__name__}{hint}")
+        expected = SPECIAL_KEYS.get(key)
+        if (expected is not None and not isinstance(value, expected)) or (expected is int and isinstance(value, bool)):
+            names = " or ".join(t.__name__ for t in (expected if isinstance(expected, tuple) else (expected,)))
+            raise ConfigError(f"{where}: {key} must be {names}, got {value!r}")
+
+
+def _policy_kwargs(value: str | dict, where: str) -> dict[str, Any]:
+    if isinstance(value, dict):
+        return dict(value)
+    try:  # rl-zoo writes policy_kwargs as a Python expression, e.g. "dict(net_arch=[64, 64])"
+        result = eval(value, {"__builtins__": {}}, {"dict": dict, "nn": th.nn, "th": th})
+    except Exception as exc:
+        raise ConfigError(f"{where}: policy_kwargs {value!r} is not a valid expression ({exc})") from None
+    if not isinstance(result, dict):
+        raise ConfigError(f"{where}: policy_kwargs must give a dict, got {value!r}")
+    return result
+
+
+def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: str = "config") -> dict[str, Any]:
+    """The hyperparameters of one scenario: ``default`` updated by the scenario's entry.
+
+    :param data: the file's contents (:func:`load_file`)
+    :param scenario: a scenario name, a gymnasium id, or another top-level key (e.g. ``paper``)
+    :param algo_class: the algorithm they are for
+    :param source: the file's name, for messages
+    """
+    for key, entry in data.items():
+        check_entry(entry, algo_class, f"{source} [{key}]")
+    gym_id = scenario if "/" in scenario else f"sb3_maddpg/{scenario}-v0"
+    own = data.get(scenario, data.get(gym_id, {}))
+    merged = copy.deepcopy(dict(data.get("default", {})))
+    env_kwargs = {**merged.get("env_kwargs", {}), **own.get("env_kwargs", {})}
+    merged.update(copy.deepcopy(own))
+    merged["env_kwargs"] = env_kwargs
+    if "policy_kwargs" in merged:
+        merged["policy_kwargs"] = _policy_kwargs(merged["policy_kwargs"], f"{source} [{scenario}]")
+    if "n_envs" in merged and merged["n_envs"] < 1:
+        raise ConfigError(f"{source} [{scenario}]: n_envs must be >= 1, got {merged['n_envs']}")
+    return merged
+
+
+def constructor_kwargs(hyperparams: Mapping[str, Any]) -> dict[str, Any]:
+    """The algorithm's constructor arguments of resolved hyperparameters (special keys removed, schedules built).
+
+    :param hyperparams: the output of :func:`resolve`
+    """
+    kwargs = {k: v for k, v in hyperparams.items() if k not in SPECIAL_KEYS or k == "policy_kwargs"}
+    for key in ("learning_rate", "actor_learning_rate", "critic_learning_rate"):
+        value = kwargs.get(key)
+        if isinstance(value, str) and value.startswith("lin_"):
+            kwargs[key] = LinearSchedule(float(value[4:]), 0.0, 1.0)
+    return kwargs

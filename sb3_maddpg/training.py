@@ -1,0 +1,219 @@
+"""Training runs: a scenario, an algorithm and its YAML hyperparameters in, a saved model out.
+
+``train(...)`` writes into its output folder: ``model.zip``, ``config.yml`` (the resolved
+hyperparameters, the environment settings, the seed and the package versions), the per-episode
+``learning_curve.csv`` and TensorBoard logs under ``tensorboard/``.
+"""
+
+from __future__ import annotations
+
+import csv
+import importlib.metadata
+import platform
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import yaml
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
+
+from sb3_maddpg import config as cfg
+from sb3_maddpg.common.utils import data_dir
+from sb3_maddpg.envs.joint_env import make_env
+
+
+@dataclass(frozen=True)
+class AlgoSpec:
+    """How to train one algorithm on the joint traffic env.
+
+    :param load_class: returns the SB3 algorithm class (imported lazily)
+    :param wrap_env: turns the joint env into what the algorithm trains on (identity by default)
+    """
+
+    load_class: Callable[[], type[BaseAlgorithm]]
+    wrap_env: Callable[[gym.Env], gym.Env] = lambda env: env
+
+
+def _maddpg() -> type[BaseAlgorithm]:
+    from sb3_maddpg.maddpg import MADDPG
+
+    return MADDPG
+
+
+ALGOS: dict[str, AlgoSpec] = {"maddpg": AlgoSpec(_maddpg)}
+
+
+def algo_spec(name: str) -> AlgoSpec:
+    """The training recipe of an algorithm.
+
+    :param name: the algorithm's name (``maddpg``, ...)
+    """
+    if name not in ALGOS:
+        raise cfg.ConfigError(f"unknown algorithm {name!r}: use one of {', '.join(ALGOS)}")
+    return ALGOS[name]
+
+
+def default_config_file(algo: str) -> Path:
+    """``configs/<algo>.yml`` of the package.
+
+    :param algo: the algorithm's name
+    """
+    return data_dir("configs", "configs") / f"{algo}.yml"
+
+
+def versions() -> dict[str, str]:
+    """Versions of Python and of the packages a result depends on."""
+    out = {"python": platform.python_version()}
+    for dist in ("sb3-maddpg", "stable-baselines3", "torch", "gymnasium", "libsumo", "eclipse-sumo", "pettingzoo"):
+        try:
+            out[dist] = importlib.metadata.version(dist)
+        except importlib.metadata.PackageNotFoundError:
+            out[dist] = "not installed"
+    return out
+
+
+class LearningCurveCallback(BaseCallback):
+    """Appends one CSV row per finished training episode (Monitor's episode statistics).
+
+    :param path: the CSV file
+    """
+
+    FIELDS = ("episode", "timesteps", "reward", "length", "time_s")
+
+    def __init__(self, path: Path) -> None:
+        super().__init__()
+        self.path = path
+        self.episodes = 0
+
+    def _on_training_start(self) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._file = self.path.open("w", newline="")
+        self._writer = csv.writer(self._file)
+        self._writer.writerow(self.FIELDS)
+        self._start = time.time()
+
+    def _on_step(self) -> bool:
+        for info in self.locals.get("infos", []):
+            episode = info.get("episode")
+            if episode is not None:
+                self.episodes += 1
+                self._writer.writerow(
+                    [
+                        self.episodes,
+                        self.num_timesteps,
+                        f"{episode['r']:.6g}",
+                        episode["l"],
+                        f"{time.time() - self._start:.2f}",
+                    ]
+                )
+                self._file.flush()
+        return True
+
+    def _on_training_end(self) -> None:
+        self._file.close()
+
+
+def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int) -> VecEnv:
+    """The training VecEnv: ``n_envs`` joint envs, each SUMO in its own process when n_envs > 1.
+
+    :param algo: the algorithm (decides the env wrapper)
+    :param scenario: the catalogue scenario
+    :param env_kwargs: arguments of :func:`sb3_maddpg.make_env`
+    :param n_envs: number of parallel simulations
+    :param seed: base seed (env i gets seed + i)
+    """
+    wrap = algo_spec(algo).wrap_env
+
+    def factory() -> gym.Env:
+        return Monitor(wrap(make_env(scenario, **env_kwargs)))
+
+    # Build one env here first so that bad input fails in this process with a clear message.
+    make_env(scenario, **env_kwargs).close()
+    venv: VecEnv = SubprocVecEnv([factory] * n_envs) if n_envs > 1 else DummyVecEnv([factory])
+    venv.seed(seed)
+    return venv
+
+
+def train(
+    algo: str,
+    scenario: str,
+    out_dir: str | Path,
+    *,
+    config_file: str | Path | None = None,
+    config_key: str | None = None,
+    timesteps: int | None = None,
+    seed: int = 0,
+    progress_bar: bool = True,
+    verbose: int = 0,
+) -> Path:
+    """Train an algorithm on a scenario and save everything into ``out_dir``; return the model's path.
+
+    :param algo: ``maddpg`` (and the baselines registered in ``ALGOS``)
+    :param scenario: the catalogue scenario
+    :param out_dir: the output folder
+    :param config_file: the hyperparameter YAML (default: ``configs/<algo>.yml``)
+    :param config_key: the entry to use (default: the scenario's, else ``default``)
+    :param timesteps: override of the entry's ``n_timesteps``
+    :param seed: the run's seed
+    :param progress_bar: show a progress bar
+    :param verbose: SB3 verbosity
+    """
+    spec = algo_spec(algo)
+    algo_class = spec.load_class()
+    config_file = Path(config_file) if config_file else default_config_file(algo)
+    hyperparams = cfg.resolve(cfg.load_file(config_file), config_key or scenario, algo_class, source=str(config_file))
+    n_timesteps = int(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
+    if n_timesteps < 1:
+        raise cfg.ConfigError(f"the number of timesteps must be >= 1, got {n_timesteps}")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    env_kwargs = hyperparams["env_kwargs"]
+    venv = make_vec_env(algo, scenario, env_kwargs, hyperparams.get("n_envs", 1), seed)
+    try:
+        model = algo_class(
+            hyperparams.get("policy", "MlpPolicy"),
+            venv,
+            seed=seed,
+            verbose=verbose,
+            tensorboard_log=str(out / "tensorboard"),
+            **cfg.constructor_kwargs(hyperparams),
+        )
+        resolved = {
+            "algo": algo,
+            "scenario": scenario,
+            "seed": seed,
+            "n_timesteps": n_timesteps,
+            "config_file": str(config_file),
+            "hyperparams": {k: v for k, v in hyperparams.items() if k != "policy_kwargs"},
+            "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
+            "versions": versions(),
+        }
+        _write_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
+        model.learn(n_timesteps, callback=LearningCurveCallback(out / "learning_curve.csv"), progress_bar=progress_bar)
+        tmp = out / "model.tmp.zip"
+        model.save(tmp)
+        tmp.replace(out / "model.zip")  # atomic: an interrupted save never leaves half a model
+    finally:
+        venv.close()
+    return out / "model.zip"
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+
+
+def load_run_config(model_path: str | Path) -> dict[str, Any] | None:
+    """The ``config.yml`` written beside a trained model, or None if there is none.
+
+    :param model_path: the model's .zip
+    """
+    path = Path(model_path).with_name("config.yml")
+    return yaml.safe_load(path.read_text()) if path.is_file() else None

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from collections.abc import Sequence
@@ -13,6 +12,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
+from sb3_maddpg.common.utils import write_json_atomic
 from sb3_maddpg.envs.errors import ScenarioError, SimulationError
 
 METRIC_ROWS = (
@@ -63,6 +63,8 @@ def _env_kwargs(args: argparse.Namespace) -> dict[str, Any]:
 def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
     from sb3_maddpg.evaluation import evaluate
 
+    if args.json and Path(args.json).is_dir():
+        raise ScenarioError(f"--json {args.json} is a folder: give a file name, e.g. {Path(args.json) / 'result.json'}")
     result = evaluate(args.controller, args.scenario, seed=args.seed, env_kwargs=_env_kwargs(args))
     table = Table(title=f"{result['controller']} on {result['scenario']} (seed {result['seed']})")
     table.add_column("metric")
@@ -72,12 +74,7 @@ def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
         table.add_row(label, _fmt(result[key]), unit)
     console.print(table)
     if args.json:
-        path = Path(args.json)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(json.dumps(result, indent=2))
-        tmp.replace(path)  # atomic: a reader never sees half a file
-        console.print(f"wrote {path}")
+        console.print(f"wrote {write_json_atomic(args.json, result)}")
 
 
 def cmd_train(args: argparse.Namespace, console: Console) -> None:
@@ -142,7 +139,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     console = Console()
     try:
         args.func(args, console)
-    except (ScenarioError, SimulationError, ValueError, FileNotFoundError) as exc:
+    except (ScenarioError, SimulationError, ValueError, OSError) as exc:
         print(f"sb3-maddpg: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -24,7 +24,7 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from sb3_maddpg import config as cfg
-from sb3_maddpg.common.utils import data_dir
+from sb3_maddpg.common.utils import data_dir, write_text_atomic
 from sb3_maddpg.envs.joint_env import make_env
 
 
@@ -194,7 +194,7 @@ def train(
             "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
             "versions": versions(),
         }
-        _write_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
+        write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
         model.learn(n_timesteps, callback=LearningCurveCallback(out / "learning_curve.csv"), progress_bar=progress_bar)
         tmp = out / "model.tmp.zip"
         model.save(tmp)
@@ -202,12 +202,6 @@ def train(
     finally:
         venv.close()
     return out / "model.zip"
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
 
 
 def load_run_config(model_path: str | Path) -> dict[str, Any] | None:

@@ -1,6 +1,9 @@
 """Small helpers shared across the package."""
 
+import json
+import math
 from pathlib import Path
+from typing import Any
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
@@ -16,3 +19,42 @@ def data_dir(name: str, repo_folder: str) -> Path:
     """
     installed = PACKAGE_DIR / name
     return installed if installed.is_dir() else PACKAGE_DIR.parent / repo_folder
+
+
+def _json_safe(value: Any) -> Any:
+    """NaN and infinities become null: JSON has no such numbers."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    return value
+
+
+def write_text_atomic(path: str | Path, text: str) -> Path:
+    """Write a file so that readers see the old or the new content, never half of it.
+
+    :param path: the file
+    :param text: its new content
+    """
+    path = Path(path)
+    if path.is_dir():
+        raise IsADirectoryError(f"{path} is a folder: give a file name")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        tmp.write_text(text)
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+def write_json_atomic(path: str | Path, data: Any) -> Path:
+    """Write JSON atomically (NaN written as null).
+
+    :param path: the file
+    :param data: what to write
+    """
+    return write_text_atomic(path, json.dumps(_json_safe(data), indent=2, allow_nan=False))

@@ -145,20 +145,38 @@ def _time(value: str | None) -> float | None:
 
 
 @functools.cache
-def _departures(path: Path, mtime: float) -> tuple[tuple[float, float], ...]:
-    """(first, last) planned departure time of each vehicle, trip, flow or person of a route file."""
+def _departures(path: Path, mtime: float) -> tuple[tuple[str, str, float, float], ...]:
+    """(tag, id, first, last planned departure) of each vehicle, trip, flow or person of a route file."""
     root = _parse_xml(path, "route file")
     spans = []
     for el in root.iter():
         if el.tag in ("vehicle", "trip", "person", "personFlow", "container"):
             t = _time(el.get("depart"))
             if t is not None:
-                spans.append((t, t))
+                spans.append((el.tag, el.get("id", ""), t, t))
         elif el.tag == "flow":
             begin, end = _time(el.get("begin", "0")), _time(el.get("end"))
             if begin is not None:
-                spans.append((begin, end if end is not None else math.inf))
+                spans.append((el.tag, el.get("id", ""), begin, end if end is not None else math.inf))
     return tuple(spans)
+
+
+def route_departures(route_files: Sequence[Path]) -> list[tuple[str, str, float, float]]:
+    """(tag, id, first, last planned departure) of everything in the route files (parsed once per file version).
+
+    :param route_files: the demand files
+    """
+    return [s for p in route_files for s in _departures(p, p.stat().st_mtime if p.is_file() else 0.0)]
+
+
+def planned_vehicles(route_files: Sequence[Path], begin: float, end: float) -> dict[str, float]:
+    """Planned departure of every vehicle and trip due in [begin, end) (flows are not expanded).
+
+    :param route_files: the demand files
+    :param begin: start of the window (s)
+    :param end: end of the window (s)
+    """
+    return {vid: t for tag, vid, t, _ in route_departures(route_files) if tag in ("vehicle", "trip") and begin <= t < end}
 
 
 def check_sumo_files(net_file: Path, route_files: Sequence[Path], begin: float, end: float) -> None:
@@ -182,8 +200,7 @@ def check_sumo_files(net_file: Path, route_files: Sequence[Path], begin: float, 
             f"network {net_file} has no traffic lights (no <tlLogic>): nothing to control; build it with "
             "netconvert --tls.guess or pick a network with signals"
         )
-    spans = [s for p in route_files for s in _departures(p, p.stat().st_mtime if p.is_file() else 0.0)]
-    if not any(first < end and last >= begin for first, last in spans):
+    if not any(first < end and last >= begin for _, _, first, last in route_departures(route_files)):
         files = ", ".join(str(p) for p in route_files)
         raise ScenarioError(
             f"no vehicle departs between begin={begin:g} and end={end:g} s in {files}: choose the time window of the "

@@ -10,6 +10,7 @@ is put into the exception, and a half-started simulation is closed.
 from __future__ import annotations
 
 import contextlib
+import io
 import itertools
 import os
 import subprocess
@@ -97,6 +98,7 @@ class Simulation:
         self.api: Any = None
         self._proc: subprocess.Popen | None = None
         self._label: str | None = None
+        self._stderr: Any = None  # the traci subprocess's stderr, kept for SUMO's error text
 
     @property
     def running(self) -> bool:
@@ -135,22 +137,32 @@ class Simulation:
     def _start_traci(self) -> None:
         self._label = f"sb3_maddpg_{os.getpid()}_{next(_labels)}"
         port = traci.getFreeSocketPort()
-        err = tempfile.TemporaryFile()
+        self._stderr = tempfile.TemporaryFile()
         cmd = [sumo_binary("sumo-gui" if self.use_gui else "sumo"), *self.args, "--remote-port", str(port)]
         if self.use_gui:
             cmd += ["--start", "--quit-on-end"]
-        self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err)
+        self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=self._stderr)
         try:
-            traci.init(port, label=self._label, proc=self._proc, doSwitch=False)
+            with contextlib.redirect_stdout(io.StringIO()):  # traci prints "Retrying in 1 seconds"
+                traci.init(port, label=self._label, proc=self._proc, doSwitch=False)
         except SUMO_ERRORS as exc:
             self._proc.wait(timeout=10)
-            err.seek(0)
-            text = _sumo_error_text(err.read().decode(errors="replace"), exc)
+            text = self.error_text(exc)
             self._proc = None
+            self._stderr.close()
             raise SimulationError(f"SUMO could not start {self.name}: {text}") from None
-        finally:
-            err.close()
         self.api = traci.getConnection(self._label)
+
+    def error_text(self, exc: BaseException) -> str:
+        """SUMO's own error lines (traci: from the subprocess's stderr), else the exception's text, as one line.
+
+        :param exc: the exception SUMO's API raised
+        """
+        captured = ""
+        if self._stderr is not None and not self._stderr.closed:
+            self._stderr.seek(0)
+            captured = self._stderr.read().decode(errors="replace")
+        return _sumo_error_text(captured, exc)
 
     @property
     def pid(self) -> int | None:
@@ -172,3 +184,6 @@ class Simulation:
                 self._proc.kill()
             self._proc.wait(timeout=10)
             self._proc = None
+        if self._stderr is not None:
+            self._stderr.close()
+            self._stderr = None

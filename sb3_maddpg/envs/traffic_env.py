@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import subprocess
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -126,6 +128,7 @@ class TrafficSignalEnv(ParallelEnv):
         if render_mode not in (None, "human"):
             raise ScenarioError(f"unsupported render_mode {render_mode!r}: use None or 'human' (sumo-gui)")
         check_sumo_files(net, routes, self.begin, self.end)
+        self.route_files = routes
         self.observation_kind = observation
         self.signal_control = signal_control
         self.backend = backend
@@ -165,6 +168,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.queue_history: list[float] = []
         self.episode_seed: int | None = None
         self.last_readings: LaneReadings | None = None
+        self._last_time: float | None = None  # simulation time of the last decision, for error messages
         self._reset_signal_state()
 
     def _reset_signal_state(self) -> None:
@@ -248,6 +252,7 @@ class TrafficSignalEnv(ParallelEnv):
             use_gui=self.render_mode == "human",
             name=self.name,
         )
+        self._last_time = None
         api = self._sim.start()
         try:
             for lane in self._lanes:
@@ -274,10 +279,12 @@ class TrafficSignalEnv(ParallelEnv):
         :param actions: one green-phase index per agent
         """
         if not self.agents:
-            raise SimulationError(f"{self.name}: the episode is over; call reset() to start a new one")
+            started = self._sim is not None and self._sim.running
+            state = "the episode is over" if started else "no episode is running"
+            raise SimulationError(f"{self.name}: {state}; call reset()")
         chosen = self._check_actions(actions)
         try:
-            now = self.sim_time
+            now = self._last_time = self.sim_time
             if self.signal_control == "agents":
                 self._apply(chosen, now)
             self._advance(now, min(now + self.delta_time, self.end))
@@ -307,13 +314,14 @@ class TrafficSignalEnv(ParallelEnv):
     # -- internals --------------------------------------------------------------------------------
 
     def _failure(self, exc: BaseException) -> SimulationError:
-        time = "start-up"
-        try:
-            time = f"t={self._sim.api.simulation.getTime():g} s" if self._sim and self._sim.running else time
-        except SUMO_ERRORS:
-            pass
+        """Close the simulation and describe the failure: scenario, simulation time, SUMO's message."""
+        when = "start-up" if self._last_time is None else f"t={self._last_time:g} s"
+        if self._sim is not None and self._sim.backend == "traci" and self._sim._proc is not None:
+            with contextlib.suppress(subprocess.TimeoutExpired):
+                self._sim._proc.wait(timeout=5)  # let a dying SUMO finish writing its error
+        text = self._sim.error_text(exc) if self._sim is not None else " ".join(str(exc).split())
         self.close()
-        return SimulationError(f"{self.name}: SUMO failed at {time}: {' '.join(str(exc).split())}")
+        return SimulationError(f"{self.name}: SUMO failed at {when}: {text}")
 
     def _check_actions(self, actions: np.ndarray) -> np.ndarray:
         chosen = np.asarray(actions).reshape(-1)
@@ -396,7 +404,7 @@ class TrafficSignalEnv(ParallelEnv):
         can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
         return self.observe(readings, self._phase, can_switch)
 
-    def pending_depart_delays(self) -> np.ndarray:
-        """Delays so far of the vehicles that are due but could not enter the network yet (s)."""
+    def pending_vehicles(self) -> dict[str, float]:
+        """The vehicles that are due but could not enter the network yet, with their delay so far (s)."""
         api = self._api
-        return np.array([api.vehicle.getDepartDelay(v) for v in api.simulation.getPendingVehicles()], dtype=np.float64)
+        return {v: float(api.vehicle.getDepartDelay(v)) for v in api.simulation.getPendingVehicles()}

@@ -33,9 +33,10 @@ def read_tripinfo(path: Path) -> dict[str, np.ndarray]:
 
     :param path: a tripinfo output file
     """
-    rows = [[float(t.get(f, "nan")) for f in TRIP_FIELDS] for t in ET.parse(path).getroot().iter("tripinfo")]
-    table = np.array(rows, dtype=np.float64).reshape(-1, len(TRIP_FIELDS))
-    return {f: table[:, i] for i, f in enumerate(TRIP_FIELDS)}
+    trips = list(ET.parse(path).getroot().iter("tripinfo"))
+    table = np.array([[float(t.get(f, "nan")) for f in TRIP_FIELDS] for t in trips], dtype=np.float64)
+    table = table.reshape(-1, len(TRIP_FIELDS))
+    return {"id": np.array([t.get("id") for t in trips], dtype=object), **{f: table[:, i] for i, f in enumerate(TRIP_FIELDS)}}
 
 
 def read_teleports(path: Path) -> int:
@@ -62,7 +63,7 @@ def episode_metrics(
     """The metrics of one episode (see the module docstring for the definitions).
 
     :param trips: tripinfo fields (from :func:`read_tripinfo`)
-    :param pending_delays: per vehicle that never entered the network, its delay at the episode end
+    :param pending_delays: per vehicle that never entered the network, (episode end - planned departure)
     :param queue_per_second: mean halting vehicles per controlled lane, every simulation second
     :param teleports: SUMO's teleport count
     :param begin: start of the episode (s)

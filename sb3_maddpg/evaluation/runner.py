@@ -10,6 +10,7 @@ import numpy as np
 
 from sb3_maddpg.controllers import CONTROLLERS, RandomController
 from sb3_maddpg.envs.joint_env import make_env
+from sb3_maddpg.envs.scenarios import planned_vehicles
 from sb3_maddpg.evaluation.metrics import episode_metrics, read_teleports, read_tripinfo
 
 
@@ -43,6 +44,18 @@ def _build_controller(controller: str | Predictor, env: Any, seed: int) -> Predi
     from sb3_maddpg.evaluation.models import load_model
 
     return load_model(controller, env)
+
+
+def _not_entered(traffic: Any, trips: dict[str, np.ndarray], pending: dict[str, float]) -> np.ndarray:
+    """(end - planned departure) of each vehicle due in the episode that never entered the network.
+
+    SUMO's pending list misses the vehicles due in the last second (they would enter at the end
+    time, which is never simulated), so the route files' planned vehicles fill in the rest.
+    """
+    seen = set(trips["id"]) | set(pending)
+    planned = planned_vehicles(traffic.route_files, traffic.begin, traffic.end)
+    late = [traffic.end - t for vid, t in planned.items() if vid not in seen]
+    return np.array([*pending.values(), *late], dtype=np.float64)
 
 
 def evaluate(
@@ -81,10 +94,12 @@ def evaluate(
                 obs, _, terminated, truncated, _ = env.step(action)
                 done = terminated or truncated
             traffic = env.parallel_env
-            pending = traffic.pending_depart_delays()
+            pending = traffic.pending_vehicles()
             queue = list(traffic.queue_history)
         finally:
             env.close()  # SUMO writes tripinfo and statistics on close
-        metrics = episode_metrics(read_tripinfo(tripinfo), pending, queue, read_teleports(stats), traffic.begin, traffic.end)
+        trips = read_tripinfo(tripinfo)
+        not_entered = _not_entered(traffic, trips, pending)
+        metrics = episode_metrics(trips, not_entered, queue, read_teleports(stats), traffic.begin, traffic.end)
     label = controller if isinstance(controller, str) else type(controller).__name__
     return {"scenario": scenario or traffic.name, "controller": label, "seed": seed, **metrics}

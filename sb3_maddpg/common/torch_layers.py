@@ -1,0 +1,112 @@
+"""Layers that hold one network per agent, stacked along a leading dimension.
+
+N small per-agent networks evaluated one after the other spend most of their time in Python and in
+launching tiny kernels; stacking their weights as ``[n, in, out]`` runs all of them in one batched
+matmul (as CORL's ``VectorizedLinear``). Every parameter keeps the network index as its first
+dimension, so per-network operations (gradient-norm clipping) reduce over the remaining dimensions.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Iterable, Sequence
+
+import torch as th
+from torch import nn
+
+
+class StackedLinear(nn.Module):
+    """``n`` independent linear layers applied as one batched matmul.
+
+    :param n: number of stacked layers (networks)
+    :param in_features: input size (the largest one when the networks' inputs are padded)
+    :param out_features: output size
+    :param fan_in: the real input size of each network, for ``nn.Linear``'s uniform initialisation
+        (padded inputs would otherwise shrink the initial weights); ``in_features`` by default
+    """
+
+    def __init__(self, n: int, in_features: int, out_features: int, fan_in: Sequence[int] | None = None) -> None:
+        super().__init__()
+        self.weight = nn.Parameter(th.empty(n, in_features, out_features))
+        self.bias = nn.Parameter(th.empty(n, 1, out_features))
+        bounds = th.tensor([1.0 / math.sqrt(max(f, 1)) for f in (fan_in or [in_features] * n)])
+        with th.no_grad():
+            # nn.Linear's default init: U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weight and bias
+            self.weight.uniform_(-1.0, 1.0).mul_(bounds.view(n, 1, 1))
+            self.bias.uniform_(-1.0, 1.0).mul_(bounds.view(n, 1, 1))
+
+    def forward(self, x: th.Tensor) -> th.Tensor:
+        """:param x: ``[n, batch, in_features]`` (or ``[batch, in_features]`` when ``n == 1``)"""
+        return th.matmul(x, self.weight) + self.bias
+
+
+class StackedBatchNorm(nn.Module):
+    """``n`` independent ``BatchNorm1d`` layers over inputs of shape ``[n, batch, features]``.
+
+    Statistics are taken over the batch dimension only, so networks never share statistics.
+
+    :param n: number of stacked networks
+    :param num_features: features per network
+    :param eps: added to the variance, as in ``nn.BatchNorm1d``
+    :param momentum: running statistics momentum, as in ``nn.BatchNorm1d``
+    """
+
+    def __init__(self, n: int, num_features: int, eps: float = 1e-5, momentum: float = 0.1) -> None:
+        super().__init__()
+        self.eps = eps
+        self.momentum = momentum
+        self.weight = nn.Parameter(th.ones(n, 1, num_features))
+        self.bias = nn.Parameter(th.zeros(n, 1, num_features))
+        self.register_buffer("running_mean", th.zeros(n, 1, num_features))
+        self.register_buffer("running_var", th.ones(n, 1, num_features))
+
+    def forward(self, x: th.Tensor) -> th.Tensor:
+        """:param x: ``[n, batch, num_features]``"""
+        if self.training:
+            mean = x.mean(dim=1, keepdim=True)
+            var = x.var(dim=1, unbiased=False, keepdim=True)
+            with th.no_grad():
+                unbiased = var * (x.shape[1] / max(x.shape[1] - 1, 1))
+                self.running_mean.lerp_(mean, self.momentum)
+                self.running_var.lerp_(unbiased, self.momentum)
+        else:
+            mean, var = self.running_mean, self.running_var
+        return (x - mean) / th.sqrt(var + self.eps) * self.weight + self.bias
+
+
+def stacked_mlp(
+    n: int, in_features: int, hidden: Sequence[int], activation_fn: type[nn.Module], fan_in: Sequence[int] | None = None
+) -> nn.Sequential:
+    """Hidden layers (linear + activation) of ``n`` stacked MLPs.
+
+    :param n: number of stacked networks
+    :param in_features: input size
+    :param hidden: hidden layer sizes
+    :param activation_fn: activation after each hidden layer
+    :param fan_in: real input size of each network (see :class:`StackedLinear`)
+    """
+    layers: list[nn.Module] = []
+    sizes = [in_features, *hidden]
+    for i, (d_in, d_out) in enumerate(itertools.pairwise(sizes)):
+        layers += [StackedLinear(n, d_in, d_out, fan_in if i == 0 else None), activation_fn()]
+    return nn.Sequential(*layers)
+
+
+def clip_grad_norm_per_network(parameters: Iterable[nn.Parameter], max_norm: float) -> th.Tensor:
+    """Clip gradients so that each stacked network's gradient norm is at most ``max_norm``.
+
+    Equivalent to calling ``th.nn.utils.clip_grad_norm_`` on every network separately: the norm of
+    network ``j`` is taken over index ``j`` of the first dimension of every parameter.
+
+    :param parameters: stacked parameters, all with the network index as first dimension
+    :param max_norm: largest gradient norm of one network
+    :return: the norm of each network before clipping
+    """
+    grads = [p.grad for p in parameters if p.grad is not None]
+    sq_norms = th.stack([g.pow(2).flatten(1).sum(dim=1) for g in grads]).sum(dim=0)
+    norms = sq_norms.sqrt()
+    scale = (max_norm / (norms + 1e-6)).clamp(max=1.0)
+    for g in grads:
+        g.mul_(scale.view(-1, *([1] * (g.dim() - 1))))
+    return norms

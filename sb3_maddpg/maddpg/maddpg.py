@@ -1,0 +1,352 @@
+"""Multi-Agent Deep Deterministic Policy Gradient (MADDPG) for discrete per-agent actions."""
+
+from __future__ import annotations
+
+import io
+import pathlib
+import zipfile
+from typing import Any, ClassVar, TypeVar
+
+import numpy as np
+import torch as th
+import torch.nn.functional as F
+from gymnasium import spaces
+from stable_baselines3.common.buffers import ReplayBuffer
+from stable_baselines3.common.noise import ActionNoise
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
+from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+from stable_baselines3.common.utils import get_parameters_by_name, polyak_update
+
+from sb3_maddpg.common.agent_layout import AgentLayout, get_agent_layout
+from sb3_maddpg.common.buffers import MultiAgentReplayBuffer, MultiAgentReplayBufferSamples
+from sb3_maddpg.common.torch_layers import clip_grad_norm_per_network
+from sb3_maddpg.maddpg.policies import MADDPGPolicy, MlpPolicy, straight_through_gumbel_softmax
+
+SelfMADDPG = TypeVar("SelfMADDPG", bound="MADDPG")
+
+# Penalty on the squared actor logits, as openai/maddpg and EPyMARL: keeps the softmax from saturating
+LOGIT_REGULARIZATION = 1e-3
+
+
+class MADDPG(OffPolicyAlgorithm):
+    """Multi-Agent DDPG with policy ensembles (Lowe et al. 2017; Li, Xu and Zhang, Algorithm 1 and eq. (5)-(7)).
+
+    One actor per agent reads only the agent's observation slice (decentralized execution); one
+    centralized critic per agent reads the joint observation and every agent's one-hot action.
+    Discrete actions are trained with the straight-through Gumbel-softmax estimator; rollouts sample
+    each agent's softmax policy plus the paper's Gaussian noise layer (see ``MADDPGPolicy.explore``);
+    critic targets use the target actors' greedy actions. All agents are updated at once by stacked
+    networks: no Python loop over agents.
+
+    Policy ensembles (eq. (7)): with ``n_sub_policies`` K > 1 every agent has K sub-policies and runs
+    one, drawn uniformly, per episode (per env). The replay buffer tags each transition with the
+    sub-policy every agent ran, which makes it the union of the ensemble buffers D_i^k. A minibatch is
+    drawn from the union; sub-policy k of agent i is trained on the samples of D_i^k in it, i.e. its
+    loss is ``(1/B) sum_j 1[k_ij = k] (-Q_i)``, an unbiased estimate of eq. (7) including its 1/K
+    factor (each D_i^k holds a 1/K share of the data). Each agent keeps one critic Q_i shared by its
+    sub-policies (Q^{mu_i} in eq. (7)); target actions use the sub-policies that ran in the episode.
+
+    Defaults are the paper's Table 1. The environment must follow the joint-env contract: a flat Box
+    observation, a MultiDiscrete action (one entry per agent), ``info["agent_rewards"]`` and an
+    ``agent_layout`` (see :mod:`sb3_maddpg.common.agent_layout`).
+
+    :param policy: the policy model ("MlpPolicy" or a policy class); ``MADDPG(env)`` also works
+    :param env: the joint environment (a gym env, a VecEnv or a registered env id)
+    :param learning_rate: learning rate of actors and critics (Table 1: 1e-3 both); can be a schedule
+    :param buffer_size: replay buffer size M
+    :param learning_starts: steps of uniformly random joint actions before learning starts
+        (the default collects about two minibatches first)
+    :param batch_size: minibatch size B
+    :param tau: soft update coefficient of the target networks
+    :param gamma: discount factor
+    :param train_freq: update the model every ``train_freq`` steps (Table 1: every step), or ``(n, "episode")``
+    :param gradient_steps: gradient steps per update (-1: as many as env steps collected)
+    :param n_sub_policies: K, the sub-policies per agent (1: plain MADDPG)
+    :param noise_std: standard deviation sigma of the exploration noise layer
+    :param reward_scale: r_c, the factor applied to rewards in the critic targets
+    :param shared_reward: train every agent on the team reward instead of ``info["agent_rewards"]``
+    :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
+    :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
+    :param replay_buffer_kwargs: keyword arguments of the replay buffer
+    :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``,
+        ``share_critic``, ``optimizer_kwargs``), see :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`
+    :param stats_window_size: episodes averaged in the rollout logs
+    :param tensorboard_log: the log location for TensorBoard (None: no logging)
+    :param verbose: 0 none, 1 info, 2 debug
+    :param seed: seed of the pseudo random generators
+    :param device: device of the networks ("auto": cuda if available)
+    :param _init_setup_model: whether to build the networks on creation
+    """
+
+    policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": MlpPolicy}
+    policy: MADDPGPolicy
+    replay_buffer: MultiAgentReplayBuffer
+
+    def __init__(
+        self,
+        policy: str | type[MADDPGPolicy] | GymEnv = "MlpPolicy",
+        env: GymEnv | str | None = None,
+        learning_rate: float | Schedule = 1e-3,
+        buffer_size: int = 100_000,
+        learning_starts: int = 1000,
+        batch_size: int = 512,
+        tau: float = 0.01,
+        gamma: float = 0.95,
+        train_freq: int | tuple[int, str] = 1,
+        gradient_steps: int = 1,
+        n_sub_policies: int = 1,
+        noise_std: float = 0.01,
+        reward_scale: float = 1.0,
+        shared_reward: bool = False,
+        max_grad_norm: float | None = 1.0,
+        replay_buffer_class: type[MultiAgentReplayBuffer] | None = None,
+        replay_buffer_kwargs: dict[str, Any] | None = None,
+        policy_kwargs: dict[str, Any] | None = None,
+        stats_window_size: int = 100,
+        tensorboard_log: str | None = None,
+        verbose: int = 0,
+        seed: int | None = None,
+        device: th.device | str = "auto",
+        _init_setup_model: bool = True,
+    ) -> None:
+        if env is None and not self._is_policy(policy):  # MADDPG(env)
+            policy, env = "MlpPolicy", policy
+        if env is None and _init_setup_model:
+            raise ValueError("MADDPG needs an environment: MADDPG(env) or MADDPG('MlpPolicy', env)")
+        if not isinstance(n_sub_policies, int) or n_sub_policies < 1:
+            raise ValueError(f"n_sub_policies must be an integer >= 1, got {n_sub_policies!r}")
+        super().__init__(
+            policy,  # type: ignore[arg-type]
+            env,  # type: ignore[arg-type]
+            learning_rate,
+            buffer_size,
+            learning_starts,
+            batch_size,
+            tau,
+            gamma,
+            train_freq,
+            gradient_steps,
+            action_noise=None,
+            replay_buffer_class=replay_buffer_class,
+            replay_buffer_kwargs=dict(replay_buffer_kwargs or {}),
+            policy_kwargs=dict(policy_kwargs or {}),
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            device=device,
+            support_multi_env=True,
+            seed=seed,
+            sde_support=False,
+        )
+        self.n_sub_policies = n_sub_policies
+        self.noise_std = noise_std
+        self.reward_scale = reward_scale
+        self.shared_reward = shared_reward
+        self.max_grad_norm = max_grad_norm
+        self.agent_layout: AgentLayout | None = self._check_env(self.env) if self.env is not None else None
+        # The sub-policy every agent runs in every env's current episode, [n_envs, n_agents]
+        self._sub_policies: np.ndarray | None = None
+        if _init_setup_model:
+            self._setup_model()
+
+    @classmethod
+    def _is_policy(cls, policy: Any) -> bool:
+        return (isinstance(policy, str) and policy in cls.policy_aliases) or (
+            isinstance(policy, type) and issubclass(policy, BasePolicy)
+        )
+
+    @staticmethod
+    def _check_env(env: Any) -> AgentLayout:
+        if not isinstance(env.action_space, spaces.MultiDiscrete):
+            raise ValueError(
+                f"MADDPG needs a MultiDiscrete action space (one discrete action, e.g. a phase, per agent), got "
+                f"{env.action_space}: wrap the env so that each agent picks one of its discrete actions"
+            )
+        layout = get_agent_layout(env)
+        layout.check_spaces(env.observation_space, env.action_space)
+        return layout
+
+    def _setup_model(self) -> None:
+        if self.env is not None:
+            env_layout = self._check_env(self.env)
+            if self.agent_layout is not None and env_layout != self.agent_layout:
+                raise ValueError(
+                    f"the model's agents {self.agent_layout} do not match the env's {env_layout}: "
+                    "use the env (network) the model was trained on"
+                )
+            self.agent_layout = env_layout
+        if self.replay_buffer_class is None:
+            self.replay_buffer_class = MultiAgentReplayBuffer
+        elif not issubclass(self.replay_buffer_class, MultiAgentReplayBuffer):
+            raise ValueError(f"replay_buffer_class must subclass MultiAgentReplayBuffer, got {self.replay_buffer_class}")
+        self.replay_buffer_kwargs.setdefault("shared_reward", self.shared_reward)
+        self.policy_kwargs.update(agent_layout=self.agent_layout, n_sub_policies=self.n_sub_policies)
+        super()._setup_model()
+        self._create_aliases()
+        self.actor_batch_norm_stats = get_parameters_by_name(self.actor, ["running_"])
+        self.actor_batch_norm_stats_target = get_parameters_by_name(self.actor_target, ["running_"])
+
+    def _create_aliases(self) -> None:
+        self.actor = self.policy.actor
+        self.actor_target = self.policy.actor_target
+        self.critic = self.policy.critic
+        self.critic_target = self.policy.critic_target
+
+    def _draw_sub_policies(self, n_envs: int) -> np.ndarray:
+        assert self.agent_layout is not None
+        return np.random.randint(self.n_sub_policies, size=(n_envs, self.agent_layout.n_agents))
+
+    def _setup_learn(
+        self,
+        total_timesteps: int,
+        callback: MaybeCallback = None,
+        reset_num_timesteps: bool = True,
+        tb_log_name: str = "run",
+        progress_bar: bool = False,
+    ) -> tuple[int, Any]:
+        new_episodes = reset_num_timesteps or self._last_obs is None
+        result = super()._setup_learn(total_timesteps, callback, reset_num_timesteps, tb_log_name, progress_bar)
+        if new_episodes or self._sub_policies is None or len(self._sub_policies) != self.n_envs:
+            self._sub_policies = self._draw_sub_policies(self.n_envs)
+        return result
+
+    def _sample_action(
+        self, learning_starts: int, action_noise: ActionNoise | None = None, n_envs: int = 1
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Joint actions to execute, and the buffer actions: the joint actions followed by each agent's sub-policy."""
+        assert self._sub_policies is not None and self._last_obs is not None
+        if self.num_timesteps < learning_starts:
+            action = np.array([self.action_space.sample() for _ in range(n_envs)])
+        else:
+            obs = th.as_tensor(self._last_obs, device=self.device)  # type: ignore[arg-type]
+            sub_policies = th.as_tensor(self._sub_policies, device=self.device)
+            action = self.policy.explore(obs, sub_policies, self.noise_std).cpu().numpy()
+        return action, np.concatenate([action, self._sub_policies], axis=1)
+
+    def _store_transition(
+        self,
+        replay_buffer: ReplayBuffer,
+        buffer_action: np.ndarray,
+        new_obs: np.ndarray | dict[str, np.ndarray],
+        reward: np.ndarray,
+        dones: np.ndarray,
+        infos: list[dict[str, Any]],
+    ) -> None:
+        super()._store_transition(replay_buffer, buffer_action, new_obs, reward, dones, infos)
+        done = np.flatnonzero(dones)
+        if len(done) > 0:  # a new episode starts: each agent draws a sub-policy for it
+            assert self._sub_policies is not None
+            self._sub_policies[done] = self._draw_sub_policies(len(done))
+
+    def train(self, gradient_steps: int, batch_size: int = 512) -> None:
+        self.policy.set_training_mode(True)
+        self._update_learning_rate([self.actor.optimizer, self.critic.optimizer])
+        critic_losses, actor_losses = [], []
+        for _ in range(gradient_steps):
+            self._n_updates += 1
+            data = self.replay_buffer.sample(batch_size, env=self._vec_normalize_env)
+            critic_loss, actor_loss = self._update(data)  # type: ignore[arg-type]
+            critic_losses.append(critic_loss)
+            actor_losses.append(actor_loss)
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+        self.logger.record("train/critic_loss", float(np.mean(critic_losses)))
+        self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
+
+    def _update(self, data: MultiAgentReplayBufferSamples) -> tuple[float, float]:
+        """One gradient step of all critics and actors (eq. (5)-(7)), then the soft target update."""
+        # Critics: y_i = r_c r_i + gamma Q'_i(x', mu'_1(o'_1), ..., mu'_N(o'_N))  (eq. (6))
+        with th.no_grad():
+            next_actions = self.actor_target(data.next_observations, data.sub_policies).argmax(dim=-1).T
+            next_q = self.critic_target(data.next_observations, self.critic.one_hot(next_actions))
+            target_q = self.reward_scale * data.rewards.T + self.gamma * (1 - data.dones.T) * next_q
+        joint_actions = self.critic.one_hot(data.actions)
+        per_agent = F.mse_loss(self.critic(data.observations, joint_actions), target_q, reduction="none").mean(dim=1)
+        # separate critics: the sum gives each its own loss; a shared critic averages over agents
+        critic_loss = per_agent.mean() if self.critic.shared else per_agent.sum()
+        self._step(self.critic, critic_loss)
+
+        # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7))
+        logits = self.actor(data.observations, data.sub_policies)
+        own = straight_through_gumbel_softmax(logits)
+        buffer_own = F.one_hot(data.actions.T, logits.shape[-1]).float()
+        self.critic.requires_grad_(False)  # the actor loss only trains the actors
+        q = self.critic.q_with_own_actions(data.observations, joint_actions, buffer_own, own)
+        self.critic.requires_grad_(True)
+        valid = self.actor.action_mask.unsqueeze(1)
+        logit_penalty = th.where(valid, logits, 0).pow(2).sum(dim=(1, 2)) / (valid.sum(dim=(1, 2)) * logits.shape[1])
+        actor_loss = (-q.mean(dim=1) + LOGIT_REGULARIZATION * logit_penalty).sum()
+        self._step(self.actor, actor_loss)
+
+        polyak_update(self.critic.parameters(), self.critic_target.parameters(), self.tau)
+        polyak_update(self.actor.parameters(), self.actor_target.parameters(), self.tau)
+        polyak_update(self.actor_batch_norm_stats, self.actor_batch_norm_stats_target, 1.0)
+        return critic_loss.item(), actor_loss.item()
+
+    def _step(self, net: th.nn.Module, loss: th.Tensor) -> None:
+        net.optimizer.zero_grad()
+        loss.backward()
+        if self.max_grad_norm is not None:
+            clip_grad_norm_per_network(net.parameters(), self.max_grad_norm)
+        net.optimizer.step()
+
+    def learn(
+        self: SelfMADDPG,
+        total_timesteps: int,
+        callback: MaybeCallback = None,
+        log_interval: int = 4,
+        tb_log_name: str = "MADDPG",
+        reset_num_timesteps: bool = True,
+        progress_bar: bool = False,
+    ) -> SelfMADDPG:
+        return super().learn(total_timesteps, callback, log_interval, tb_log_name, reset_num_timesteps, progress_bar)
+
+    @classmethod
+    def load(  # type: ignore[override]
+        cls: type[SelfMADDPG],
+        path: str | pathlib.Path | io.BufferedIOBase,
+        env: GymEnv | None = None,
+        device: th.device | str = "auto",
+        custom_objects: dict[str, Any] | None = None,
+        print_system_info: bool = False,
+        force_reset: bool = True,
+        **kwargs: Any,
+    ) -> SelfMADDPG:
+        """Load a model saved by :meth:`save`; see SB3's ``BaseAlgorithm.load``.
+
+        :param path: the saved zip file (or file-like)
+        :param env: the env to run the model on; it must have the agents the model was trained on
+        :param device: device of the networks
+        :param custom_objects: objects to replace when unpickling
+        :param print_system_info: print the saved and current system info
+        :param force_reset: reset the env before training
+        :param kwargs: attributes to change on the loaded model
+        """
+        try:
+            return super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)
+        except ValueError as e:
+            if "wasn't a zip-file" in str(e):
+                raise ValueError(
+                    f"{path} is not a model file (not a zip archive): load a file written by MADDPG.save()"
+                ) from e
+            if "spaces do not match" in str(e):
+                raise ValueError(
+                    f"the model in {path} was trained on another env ({e}): load it with an env of the same agents"
+                ) from e
+            raise
+        except (KeyError, AssertionError, zipfile.BadZipFile, EOFError) as e:
+            raise ValueError(f"{path} is not a complete MADDPG model ({e!r}): load a file written by MADDPG.save()") from e
+
+    def _excluded_save_params(self) -> list[str]:
+        excluded = [
+            "actor",
+            "critic",
+            "actor_target",
+            "critic_target",
+            "actor_batch_norm_stats",
+            "actor_batch_norm_stats_target",
+        ]
+        return [*super()._excluded_save_params(), *excluded]
+
+    def _get_torch_save_params(self) -> tuple[list[str], list[str]]:
+        return ["policy", "actor.optimizer", "critic.optimizer"], []

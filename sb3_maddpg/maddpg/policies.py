@@ -1,0 +1,322 @@
+"""Policies for MADDPG: decentralized per-agent actors and centralized critics, stacked across agents."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import torch as th
+import torch.nn.functional as F
+from gymnasium import spaces
+from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.type_aliases import PyTorchObs, Schedule
+from torch import nn
+
+from sb3_maddpg.common.agent_layout import AgentLayout
+from sb3_maddpg.common.torch_layers import StackedBatchNorm, StackedLinear, stacked_mlp
+
+
+def gumbel_noise(like: th.Tensor) -> th.Tensor:
+    """Standard Gumbel noise of the shape of ``like``: argmax(logits + noise) samples softmax(logits).
+
+    :param like: tensor whose shape, dtype and device the noise takes
+    """
+    u = th.rand_like(like).clamp_min(1e-20)
+    return -th.log((-th.log(u)).clamp_min(1e-20))
+
+
+def straight_through_gumbel_softmax(logits: th.Tensor, temperature: float = 1.0) -> th.Tensor:
+    """One-hot sample of softmax(logits) whose gradient is that of the Gumbel-softmax relaxation.
+
+    The forward value is the hard one-hot action the critic was trained on; the backward pass goes
+    through the soft sample (Jang et al. 2017; used for discrete MADDPG by Lowe et al. and EPyMARL).
+
+    :param logits: ``[..., n_actions]``, invalid actions at ``-inf``
+    :param temperature: Gumbel-softmax temperature
+    """
+    soft = th.softmax((logits + gumbel_noise(logits)) / temperature, dim=-1)
+    hard = F.one_hot(soft.argmax(dim=-1), soft.shape[-1]).to(soft.dtype)
+    return hard - soft.detach() + soft
+
+
+class MultiAgentActor(nn.Module):
+    """The decentralized actors mu_i^k(o_i) of all agents and sub-policies, as stacked networks.
+
+    Network structure (paper, "General Setups"): fully connected layers with leaky ReLU, a fully
+    connected layer as wide as the agent's phases (the phase scores), a batch normalisation layer and
+    a last fully connected layer that scales the normalised scores into a reasonable range. We read the
+    paper's "fully connected layer with ReLU activation" as the scaling layer and keep it linear: its
+    outputs are the logits of a softmax over phases, and a ReLU would zero the gradient of every
+    phase whose score is negative. The paper's noise layer is applied at exploration time
+    (:meth:`MADDPGPolicy.explore`), not here.
+
+    Agent i's network reads only its own observation slice (decentralized execution). Agents with
+    fewer observations or phases than the largest are zero-padded: padded inputs are zero, padded
+    phase scores are zeroed after the batch normalisation and their logits are ``-inf``.
+    In training mode the batch normalisation of every sub-policy uses the statistics of the whole
+    minibatch.
+
+    :param agent_layout: the agents' observation slices and action counts
+    :param n_sub_policies: K, the sub-policies per agent (policy ensembles, eq. (7))
+    :param net_arch: hidden layer sizes
+    :param activation_fn: activation of the hidden layers
+    """
+
+    def __init__(
+        self, agent_layout: AgentLayout, n_sub_policies: int, net_arch: list[int], activation_fn: type[nn.Module]
+    ) -> None:
+        super().__init__()
+        n_agents, k = agent_layout.n_agents, n_sub_policies
+        self.n_agents, self.n_sub_policies = n_agents, k
+        max_obs, max_actions = max(agent_layout.obs_sizes), max(agent_layout.n_actions)
+        starts = th.tensor([s.start for s in agent_layout.obs_slices]).unsqueeze(1)
+        offsets = th.arange(max_obs).unsqueeze(0)
+        self.register_buffer("obs_index", (starts + offsets).clamp(max=agent_layout.obs_dim - 1), persistent=False)
+        self.register_buffer("obs_mask", offsets < th.tensor(agent_layout.obs_sizes).unsqueeze(1), persistent=False)
+        action_mask = th.arange(max_actions).unsqueeze(0) < th.tensor(agent_layout.n_actions).unsqueeze(1)
+        self.register_buffer("action_mask", action_mask, persistent=False)
+
+        n_nets = n_agents * k  # network of sub-policy k of agent i: index i * k + k
+        per_net = [x for x in agent_layout.obs_sizes for _ in range(k)]
+        actions_per_net = [x for x in agent_layout.n_actions for _ in range(k)]
+        self.hidden = stacked_mlp(n_nets, max_obs, net_arch, activation_fn, fan_in=per_net)
+        self.scores = StackedLinear(n_nets, net_arch[-1] if net_arch else max_obs, max_actions)
+        self.batch_norm = StackedBatchNorm(n_nets, max_actions)
+        self.scale = StackedLinear(n_nets, max_actions, max_actions, fan_in=actions_per_net)
+
+    def forward(self, obs: th.Tensor, sub_policies: th.Tensor) -> th.Tensor:
+        """Logits of every agent's executing sub-policy.
+
+        :param obs: joint observations ``[batch, obs_dim]``
+        :param sub_policies: the sub-policy of every agent for every sample ``[batch, n_agents]`` (long)
+        :return: ``[n_agents, batch, max_actions]``, ``-inf`` at each agent's invalid actions
+        """
+        batch = obs.shape[0]
+        local = obs[:, self.obs_index] * self.obs_mask  # [batch, n_agents, max_obs]
+        local = local.transpose(0, 1).repeat_interleave(self.n_sub_policies, dim=0)  # [n_nets, batch, max_obs]
+        valid = self.action_mask.repeat_interleave(self.n_sub_policies, dim=0).unsqueeze(1)
+        scores = self.batch_norm(self.scores(self.hidden(local))) * valid
+        logits = self.scale(scores).view(self.n_agents, self.n_sub_policies, batch, -1)
+        if self.n_sub_policies == 1:
+            logits = logits[:, 0]
+        else:
+            index = sub_policies.T.reshape(self.n_agents, 1, batch, 1).expand(-1, -1, -1, logits.shape[-1])
+            logits = logits.gather(1, index).squeeze(1)
+        return logits.masked_fill(~self.action_mask.unsqueeze(1), float("-inf"))
+
+
+class MultiAgentCritic(nn.Module):
+    """The centralized critics Q_i(x, a_1, ..., a_N) of all agents.
+
+    The input is the joint observation x followed by every agent's one-hot action; fully connected
+    layers with leaky ReLU and a linear output (paper, "General Setups"). With ``shared=False`` each
+    agent has its own critic (stacked); with ``shared=True`` one critic serves all agents and also
+    reads the agent's one-hot id (as EPyMARL's MADDPG), which makes its first layer's pre-activation
+    ``W [x, a] + W_id e_i``: the ``W [x, a]`` term is computed once per sample for all agents.
+
+    For the actor loss, agent i's buffer action is replaced by its actor's action. Only agent i's
+    block of the input changes, so the pre-activation is corrected instead of recomputed:
+    ``W [x, a_buf] + W_{a_i} (mu_i - a_buf_i)``. With a shared critic one update thus costs O(N)
+    instead of O(N^2) (the N separate critics still read N-agent inputs each).
+
+    :param agent_layout: the agents' observation slices and action counts
+    :param net_arch: hidden layer sizes (at least one)
+    :param activation_fn: activation of the hidden layers
+    :param shared: one critic for all agents, with an agent-id input
+    """
+
+    def __init__(self, agent_layout: AgentLayout, net_arch: list[int], activation_fn: type[nn.Module], shared: bool) -> None:
+        super().__init__()
+        if not net_arch:
+            raise ValueError("the critic needs at least one hidden layer (net_arch)")
+        n_agents = agent_layout.n_agents
+        self.n_agents, self.shared = n_agents, shared
+        n_actions = th.tensor(agent_layout.n_actions)
+        self.n_joint_actions = int(n_actions.sum())
+        self.register_buffer("action_offsets", th.cumsum(n_actions, 0) - n_actions, persistent=False)
+        max_actions = int(n_actions.max())
+        own = agent_layout.obs_dim + self.action_offsets.unsqueeze(1) + th.arange(max_actions).unsqueeze(0)
+        self.register_buffer(
+            "own_action_rows", own.clamp(max=agent_layout.obs_dim + self.n_joint_actions - 1), persistent=False
+        )
+        self.register_buffer("own_action_mask", th.arange(max_actions).unsqueeze(0) < n_actions.unsqueeze(1), persistent=False)
+
+        n_nets = 1 if shared else n_agents
+        in_features = agent_layout.obs_dim + self.n_joint_actions
+        self.register_buffer(
+            "net_of_agent", th.zeros(n_agents, dtype=th.long) if shared else th.arange(n_agents), persistent=False
+        )
+        fan_in = [in_features + (n_agents if shared else 0)] * n_nets
+        self.input_layer = StackedLinear(n_nets, in_features, net_arch[0], fan_in=fan_in)
+        if shared:
+            self.agent_id = nn.Parameter(th.empty(1, n_agents, net_arch[0]).uniform_(-1, 1) / fan_in[0] ** 0.5)
+        self.head = nn.Sequential(
+            activation_fn(),
+            *stacked_mlp(n_nets, net_arch[0], net_arch[1:], activation_fn),
+            StackedLinear(n_nets, net_arch[-1], 1),
+        )
+
+    def one_hot(self, actions: th.Tensor) -> th.Tensor:
+        """Joint one-hot actions ``[batch, sum(n_actions)]`` of discrete actions ``[batch, n_agents]``.
+
+        :param actions: each agent's action index
+        """
+        joint = th.zeros(actions.shape[0], self.n_joint_actions, device=actions.device)
+        return joint.scatter_(1, actions + self.action_offsets, 1.0)
+
+    def _pre_activation(self, obs: th.Tensor, joint_actions: th.Tensor) -> th.Tensor:
+        x = th.cat([obs, joint_actions], dim=1)
+        if self.shared:
+            return (x @ self.input_layer.weight[0] + self.input_layer.bias[0]).unsqueeze(0) + self.agent_id[0].unsqueeze(1)
+        return th.einsum("bd,ndh->nbh", x, self.input_layer.weight) + self.input_layer.bias
+
+    def forward(self, obs: th.Tensor, joint_actions: th.Tensor) -> th.Tensor:
+        """Q-values of every agent.
+
+        :param obs: joint observations ``[batch, obs_dim]``
+        :param joint_actions: joint one-hot actions ``[batch, sum(n_actions)]`` (see :meth:`one_hot`)
+        :return: ``[n_agents, batch]``
+        """
+        return self.head(self._pre_activation(obs, joint_actions)).squeeze(-1)
+
+    def q_with_own_actions(self, obs: th.Tensor, joint_actions: th.Tensor, buffer_own: th.Tensor, own: th.Tensor) -> th.Tensor:
+        """Q_i(x, a_1, ..., own_i, ..., a_N) for every agent i: agent i's action replaced, the others kept.
+
+        :param obs: joint observations ``[batch, obs_dim]``
+        :param joint_actions: joint one-hot buffer actions ``[batch, sum(n_actions)]``
+        :param buffer_own: each agent's buffer action, one-hot ``[n_agents, batch, max_actions]``
+        :param own: each agent's replacement action ``[n_agents, batch, max_actions]`` (zero at invalid actions)
+        :return: ``[n_agents, batch]``
+        """
+        rows = self.input_layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_rows]  # [n_agents, max_actions, H]
+        rows = rows * self.own_action_mask.unsqueeze(-1)
+        pre = self._pre_activation(obs, joint_actions) + th.bmm(own - buffer_own, rows)
+        return self.head(pre).squeeze(-1)
+
+
+class MADDPGPolicy(BasePolicy):
+    """Policy of :class:`~sb3_maddpg.maddpg.MADDPG`: actors, centralized critics and their targets.
+
+    :param observation_space: the joint (flat Box) observation space
+    :param action_space: the joint MultiDiscrete action space, one entry per agent
+    :param lr_schedule: learning rate schedule of actors and critics
+    :param agent_layout: the agents' observation slices and action counts (set by MADDPG from the env)
+    :param n_sub_policies: K, the sub-policies per agent (policy ensembles)
+    :param net_arch: hidden layer sizes of actors and critics, or ``dict(pi=[...], qf=[...])``;
+        ``[64, 64]`` by default (Table 1)
+    :param activation_fn: activation of the hidden layers (leaky ReLU in the paper)
+    :param share_critic: one critic with an agent-id input for all agents instead of one per agent
+    :param optimizer_class: optimizer of actors and critics (one over all stacked agents,
+        element-wise equivalent to one per agent for Adam)
+    :param optimizer_kwargs: optimizer keyword arguments, e.g. ``dict(weight_decay=...)`` (Table 1: 0)
+    """
+
+    actor: MultiAgentActor
+    actor_target: MultiAgentActor
+    critic: MultiAgentCritic
+    critic_target: MultiAgentCritic
+
+    def __init__(
+        self,
+        observation_space: spaces.Space,
+        action_space: spaces.Space,
+        lr_schedule: Schedule,
+        agent_layout: AgentLayout,
+        n_sub_policies: int = 1,
+        net_arch: list[int] | dict[str, list[int]] | None = None,
+        activation_fn: type[nn.Module] = nn.LeakyReLU,
+        share_critic: bool = False,
+        optimizer_class: type[th.optim.Optimizer] = th.optim.Adam,
+        optimizer_kwargs: dict[str, Any] | None = None,
+    ) -> None:
+        super().__init__(
+            observation_space,
+            action_space,
+            optimizer_class=optimizer_class,
+            optimizer_kwargs=optimizer_kwargs,
+            squash_output=False,
+        )
+        agent_layout.check_spaces(observation_space, action_space)
+        if n_sub_policies < 1:
+            raise ValueError(f"n_sub_policies must be at least 1, got {n_sub_policies}")
+        self.agent_layout = agent_layout
+        self.n_sub_policies = n_sub_policies
+        self.net_arch = [64, 64] if net_arch is None else net_arch
+        if isinstance(self.net_arch, dict):
+            self.actor_arch, self.critic_arch = self.net_arch["pi"], self.net_arch["qf"]
+        else:
+            self.actor_arch = self.critic_arch = self.net_arch
+        self.activation_fn = activation_fn
+        self.share_critic = share_critic
+        # The sub-policy each agent executes in predict(); MADDPG's rollouts pass their own per episode
+        self.sub_policies = th.zeros(agent_layout.n_agents, dtype=th.long)
+        self._build(lr_schedule)
+
+    def _build(self, lr_schedule: Schedule) -> None:
+        self.actor = self.make_actor()
+        self.actor_target = self.make_actor()
+        self.actor_target.load_state_dict(self.actor.state_dict())
+        self.critic = self.make_critic()
+        self.critic_target = self.make_critic()
+        self.critic_target.load_state_dict(self.critic.state_dict())
+        self.actor.optimizer = self.optimizer_class(self.actor.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs)  # type: ignore[call-arg]
+        self.critic.optimizer = self.optimizer_class(self.critic.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs)  # type: ignore[call-arg]
+        # Target networks are never trained: batch normalisation always uses the running statistics
+        self.actor_target.train(False)
+        self.critic_target.train(False)
+
+    def make_actor(self) -> MultiAgentActor:
+        """Build the (stacked) actors of all agents and sub-policies."""
+        return MultiAgentActor(self.agent_layout, self.n_sub_policies, self.actor_arch, self.activation_fn).to(self.device)
+
+    def make_critic(self) -> MultiAgentCritic:
+        """Build the (stacked or shared) centralized critics."""
+        return MultiAgentCritic(self.agent_layout, self.critic_arch, self.activation_fn, self.share_critic).to(self.device)
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        return dict(
+            observation_space=self.observation_space,
+            action_space=self.action_space,
+            lr_schedule=self._dummy_schedule,
+            agent_layout=self.agent_layout,
+            n_sub_policies=self.n_sub_policies,
+            net_arch=self.net_arch,
+            activation_fn=self.activation_fn,
+            share_critic=self.share_critic,
+            optimizer_class=self.optimizer_class,
+            optimizer_kwargs=self.optimizer_kwargs,
+        )
+
+    def forward(self, observation: PyTorchObs, deterministic: bool = False) -> th.Tensor:
+        return self._predict(observation, deterministic=deterministic)
+
+    def _predict(self, observation: PyTorchObs, deterministic: bool = False) -> th.Tensor:
+        obs = observation.float()  # type: ignore[union-attr]
+        logits = self.actor(obs, self.sub_policies.to(obs.device).expand(obs.shape[0], -1))
+        if not deterministic:
+            logits = logits + gumbel_noise(logits)
+        return logits.argmax(dim=-1).T
+
+    def explore(self, observation: th.Tensor, sub_policies: th.Tensor, noise_std: float) -> th.Tensor:
+        """Exploratory joint action: a softmax sample of each agent's sub-policy, with the paper's noise layer.
+
+        Each agent's phase is ``argmax(logits + Gumbel noise + N(0, noise_std^2))``: the Gumbel noise
+        samples the softmax policy whose straight-through gradient trains the actor (Lowe et al.), the
+        Gaussian noise is the paper's exploration layer (sigma = 0.01 in Table 1).
+
+        :param observation: joint observations ``[n_envs, obs_dim]``
+        :param sub_policies: the sub-policy each agent executes in each env ``[n_envs, n_agents]``
+        :param noise_std: standard deviation sigma of the Gaussian noise layer
+        :return: ``[n_envs, n_agents]`` actions
+        """
+        with th.no_grad():
+            logits = self.actor(observation.float(), sub_policies)
+            noisy = logits + gumbel_noise(logits) + noise_std * th.randn_like(logits)
+            return noisy.argmax(dim=-1).T
+
+    def set_training_mode(self, mode: bool) -> None:
+        self.actor.train(mode)
+        self.critic.train(mode)
+        self.training = mode
+
+
+MlpPolicy = MADDPGPolicy

@@ -1,0 +1,150 @@
+"""Shared fixtures and helpers of the SUMO environment tests (real SUMO, no mocks).
+
+libsumo runs one simulation per process, so every env a test opens is closed by a fixture, and
+``no_sumo_left`` fails a test that left a libsumo simulation or a SUMO subprocess running.
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import subprocess
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import sumo
+
+from sb3_maddpg.envs import JointTrafficEnv, TrafficSignalEnv, make_env, make_parallel_env
+from sb3_maddpg.envs import sumo as sumo_module
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ROOT / "envs" / "tiny"
+TINY_NET = TINY / "net.net.xml"
+TINY_ROUTES = TINY / "routes.rou.xml"
+TINY_CFG = TINY / "scenario.sumocfg"
+COLOGNE8_BEGIN = 25200
+# A short window of the real Cologne demand keeps the 8-light network fast.
+COLOGNE8_SHORT = {"end": COLOGNE8_BEGIN + 300}
+
+
+def replace_once(text: str, old: str, new: str) -> str:
+    """``text`` with the single occurrence of ``old`` replaced (fails if the shipped file changed)."""
+    assert text.count(old) == 1, f"expected exactly one {old!r} in the file"
+    return text.replace(old, new)
+
+
+def tiny_files(
+    tmp_path: Path,
+    net_edit: Callable[[str], str] | None = None,
+    route_edit: Callable[[str], str] | None = None,
+    name: str = "net",
+) -> tuple[Path, Path]:
+    """Copies of the tiny scenario's network and demand in ``tmp_path``, optionally edited as text."""
+    net_text, route_text = TINY_NET.read_text(), TINY_ROUTES.read_text()
+    net, routes = tmp_path / f"{name}.net.xml", tmp_path / f"{name}.rou.xml"
+    net.write_text(net_edit(net_text) if net_edit else net_text)
+    routes.write_text(route_edit(route_text) if route_edit else route_text)
+    return net, routes
+
+
+def add_vehicle(route_text: str, xml: str) -> str:
+    """A route file's text with one more element before ``</routes>``."""
+    return replace_once(route_text, "</routes>", f"    {xml}\n</routes>")
+
+
+def netgenerate(tmp_path: Path, *args: str) -> Path:
+    """A network built by SUMO's netgenerate (``--grid --grid.number 2`` plus ``args``)."""
+    out = tmp_path / "grid.net.xml"
+    binary = Path(sumo.SUMO_HOME) / "bin" / "netgenerate"
+    subprocess.run(
+        [str(binary), "--grid", "--grid.number", "2", *args, "-o", str(out)], check=True, capture_output=True, timeout=60
+    )
+    return out
+
+
+def sumo_children() -> set[int]:
+    """Process ids of this process's SUMO children (running or not yet reaped), read from /proc."""
+    me, found = os.getpid(), set()
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            stat = (proc / "stat").read_text()
+            cmdline = (proc / "cmdline").read_bytes().split(b"\0")[0].decode(errors="replace")
+        except OSError:
+            continue
+        name = stat[stat.index("(") + 1 : stat.rindex(")")]
+        ppid = int(stat[stat.rindex(")") + 2 :].split()[1])
+        if ppid == me and (name.startswith("sumo") or Path(cmdline).name.startswith("sumo")):
+            found.add(int(proc.name))
+    return found
+
+
+def run_episode(env: JointTrafficEnv, policy: Callable[[np.ndarray], Any], seed: int = 0) -> list[tuple]:
+    """Play one episode; return (obs, reward, info) after every step."""
+    obs, _ = env.reset(seed=seed)
+    history, done = [], False
+    while not done:
+        obs, reward, terminated, truncated, info = env.step(policy(obs))
+        history.append((obs, reward, info))
+        done = terminated or truncated
+    return history
+
+
+@pytest.fixture
+def no_sumo_left() -> Iterator[None]:
+    """Fail a test that leaves a libsumo simulation or a SUMO subprocess running.
+
+    The SUMO test modules use it for every test: ``pytestmark = pytest.mark.usefixtures("no_sumo_left")``.
+    """
+    before = sumo_children()
+    yield
+    gc.collect()  # envs only referenced from cycles close in __del__
+    active = sumo_module._active_libsumo
+    if active is not None:
+        active.close()  # keep the following tests working
+        pytest.fail(f"the test left the libsumo simulation {active.name!r} running")
+    left = sumo_children() - before
+    if left:
+        pytest.fail(f"the test left SUMO processes {sorted(left)} behind")
+
+
+@pytest.fixture
+def open_env() -> Iterator[Callable[..., JointTrafficEnv]]:
+    """``open_env(scenario, **kwargs)``: make_env whose envs are all closed after the test."""
+    envs: list[JointTrafficEnv] = []
+
+    def _open(*args: Any, **kwargs: Any) -> JointTrafficEnv:
+        env = make_env(*args, **kwargs)
+        envs.append(env)
+        return env
+
+    yield _open
+    for env in envs:
+        env.close()
+
+
+@pytest.fixture
+def open_parallel() -> Iterator[Callable[..., TrafficSignalEnv]]:
+    """``open_parallel(scenario, **kwargs)``: make_parallel_env whose envs are closed after the test."""
+    envs: list[TrafficSignalEnv] = []
+
+    def _open(*args: Any, **kwargs: Any) -> TrafficSignalEnv:
+        env = make_parallel_env(*args, **kwargs)
+        envs.append(env)
+        return env
+
+    yield _open
+    for env in envs:
+        env.close()
+
+
+@pytest.fixture
+def tiny_env() -> Iterator[JointTrafficEnv]:
+    """The tiny scenario's joint env (paper preset: 1 s decisions, 4 s yellow, 5 s min green)."""
+    env = make_env("tiny")
+    yield env
+    env.close()

@@ -1,0 +1,206 @@
+"""MADDPG with real SB3 training on the cue-matching game (no SUMO)."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch as th
+from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
+from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.logger import configure
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+
+from sb3_maddpg.common.envs import CueMatchingEnv
+from sb3_maddpg.maddpg import MADDPG, MlpPolicy
+
+FAST = dict(learning_starts=200, batch_size=64)
+HETEROGENEOUS = dict(n_agents=3, n_actions=(2, 3, 4), n_distractors=(0, 2, 1))
+
+
+def _make_env(**kwargs) -> CueMatchingEnv:
+    return CueMatchingEnv(**kwargs)
+
+
+@pytest.mark.parametrize(
+    "env_kwargs, model_kwargs",
+    [
+        (dict(n_agents=4, n_actions=4, n_distractors=2), {}),
+        (HETEROGENEOUS, {}),
+        (dict(n_agents=3, n_actions=4), dict(policy_kwargs=dict(share_critic=True))),
+        (dict(n_agents=3), dict(n_sub_policies=2)),
+    ],
+    ids=["separate-critics", "heterogeneous", "shared-critic", "ensemble"],
+)
+def test_reaches_the_optimum(env_kwargs, model_kwargs):
+    env = CueMatchingEnv(**env_kwargs)
+    model = MADDPG(env, seed=0, **FAST, **model_kwargs).learn(1500)
+    for k in range(model.n_sub_policies):
+        model.policy.sub_policies[:] = k
+        mean_return, _ = evaluate_policy(model, Monitor(env), n_eval_episodes=5)
+        assert mean_return == pytest.approx(env.optimal_return)
+
+
+def test_constructors_and_defaults():
+    env = CueMatchingEnv()
+    model = MADDPG(env)
+    assert (model.batch_size, model.buffer_size, model.gamma, model.tau) == (512, 100_000, 0.95, 0.01)
+    assert (model.learning_rate, model.noise_std, model.reward_scale, model.max_grad_norm) == (1e-3, 0.01, 1.0, 1.0)
+    assert model.policy.actor_arch == model.policy.critic_arch == [64, 64]
+    assert isinstance(model.policy.actor.hidden[1], th.nn.LeakyReLU)
+    assert isinstance(MADDPG("MlpPolicy", env).policy, MlpPolicy)
+    assert isinstance(MADDPG(MlpPolicy, DummyVecEnv([_make_env])).policy, MlpPolicy)
+    gym.register("CueMatchingTest-v0", entry_point=CueMatchingEnv)
+    model = MADDPG("CueMatchingTest-v0", **FAST).learn(250)
+    assert model.num_timesteps == 250
+
+
+def test_decentralized_execution():
+    env = CueMatchingEnv(**HETEROGENEOUS)
+    model = MADDPG(env, seed=0, **FAST).learn(400)
+    rng = np.random.default_rng(0)
+    obs = rng.random((64, env.observation_space.shape[0])).astype(np.float32)
+    for mode in (False, True):  # batch normalisation with running and with batch statistics
+        model.policy.set_training_mode(mode)
+        logits = model.actor(th.as_tensor(obs), th.zeros(64, 3, dtype=th.long))
+        for i, own in enumerate(env.agent_layout.obs_slices):
+            changed = obs.copy()
+            others = np.ones(obs.shape[1], dtype=bool)
+            others[own] = False
+            changed[:, others] = rng.random((64, others.sum()))
+            new_logits = model.actor(th.as_tensor(changed), th.zeros(64, 3, dtype=th.long))
+            assert th.equal(new_logits[i], logits[i])
+            assert not th.equal(new_logits, logits)
+    model.policy.set_training_mode(False)
+    actions, _ = model.predict(obs, deterministic=True)
+    changed = obs.copy()
+    changed[:, env.agent_layout.obs_slices[1]] = rng.random((64, env.agent_layout.obs_sizes[1]))
+    new_actions, _ = model.predict(changed, deterministic=True)
+    np.testing.assert_array_equal(actions[:, [0, 2]], new_actions[:, [0, 2]])
+
+
+def test_save_load_round_trip(tmp_path):
+    env = CueMatchingEnv(**HETEROGENEOUS)
+    model = MADDPG(env, seed=0, n_sub_policies=2, policy_kwargs=dict(share_critic=True), **FAST).learn(300)
+    obs = np.stack([env.observation_space.sample() for _ in range(16)])
+    actions, _ = model.predict(obs, deterministic=True)
+    model.save(tmp_path / "model.zip")
+    model.save_replay_buffer(tmp_path / "buffer.pkl")
+    loaded = MADDPG.load(tmp_path / "model.zip", env=env)
+    np.testing.assert_array_equal(loaded.predict(obs, deterministic=True)[0], actions)
+    np.testing.assert_array_equal(MADDPG.load(tmp_path / "model.zip").predict(obs, deterministic=True)[0], actions)
+    for p, q in zip(model.policy.state_dict().values(), loaded.policy.state_dict().values()):
+        assert th.equal(p, q)
+    assert loaded.n_sub_policies == 2 and loaded.policy.share_critic
+    loaded.load_replay_buffer(tmp_path / "buffer.pkl")
+    assert loaded.replay_buffer.size() == 300
+    np.testing.assert_array_equal(loaded.replay_buffer.agent_rewards, model.replay_buffer.agent_rewards)
+    loaded.learn(100, reset_num_timesteps=False)  # training goes on from the loaded optimizers and buffer
+
+
+def test_same_seed_same_updates():
+    def parameters(seed: int) -> list[th.Tensor]:
+        model = MADDPG(CueMatchingEnv(**HETEROGENEOUS), seed=seed, **FAST).learn(260)
+        return [p.detach().clone() for p in model.policy.parameters()]
+
+    first, second, other = parameters(3), parameters(3), parameters(4)
+    assert all(th.equal(p, q) for p, q in zip(first, second))
+    assert not all(th.equal(p, q) for p, q in zip(first, other))
+
+
+@pytest.mark.parametrize("n_envs", [1, 2])
+def test_ensembles_keep_k_sub_policies_and_buffers(n_envs):
+    k, episode_length = 3, 10
+    env = make_vec_env(CueMatchingEnv, n_envs=n_envs, env_kwargs=dict(n_agents=2, episode_length=episode_length))
+    model = MADDPG(env, n_sub_policies=k, seed=0, **FAST).learn(600)
+    # K stacked actor networks per agent, one critic per agent
+    assert model.actor.scale.weight.shape[0] == 2 * k
+    assert model.critic.input_layer.weight.shape[0] == 2
+    # K buffers D_i^k per agent, each holding about 1/K of the transitions
+    counts = model.replay_buffer.sub_policy_counts(k)
+    assert counts.shape == (2, k) and (counts.sum(axis=1) == 600).all() and (counts > 600 / k / 3).all()
+    # one sub-policy per agent per episode, redrawn between episodes
+    tags = model.replay_buffer.sub_policies[: 600 // n_envs]  # [steps, n_envs, n_agents]
+    episodes = tags.reshape(-1, episode_length, n_envs, 2)
+    assert (episodes == episodes[:, :1]).all()
+    assert len(np.unique(episodes[:, 0].reshape(-1, 2), axis=0)) > 1
+    # the sub-policies are different networks
+    obs = th.as_tensor(np.stack([env.observation_space.sample() for _ in range(8)]))
+    logits = [model.actor(obs, th.full((8, 2), j)) for j in range(k)]
+    assert not th.allclose(logits[0], logits[1])
+
+
+@pytest.mark.parametrize("vec_env_cls", [DummyVecEnv, SubprocVecEnv])
+def test_multiple_envs(vec_env_cls):
+    env = make_vec_env(CueMatchingEnv, n_envs=2, vec_env_cls=vec_env_cls, env_kwargs=HETEROGENEOUS)
+    model = MADDPG(env, seed=0, **FAST).learn(400)
+    assert model.num_timesteps == 400 and model.replay_buffer.size() == 200
+    env.close()
+
+
+def test_callbacks_logger_and_progress_bar(tmp_path):
+    env = CueMatchingEnv()
+    model = MADDPG(env, seed=0, **FAST)
+    model.set_logger(configure(str(tmp_path / "logs"), ["csv"]))
+    checkpoint = CheckpointCallback(save_freq=150, save_path=str(tmp_path / "ckpt"), name_prefix="maddpg")
+    evaluation = EvalCallback(Monitor(CueMatchingEnv()), eval_freq=150, n_eval_episodes=2, log_path=str(tmp_path / "eval"))
+    model.learn(300, callback=[checkpoint, evaluation], progress_bar=True, log_interval=1)
+    assert sorted(p.name for p in (tmp_path / "ckpt").iterdir()) == ["maddpg_150_steps.zip", "maddpg_300_steps.zip"]
+    assert np.load(tmp_path / "eval" / "evaluations.npz")["results"].shape == (2, 2)
+    header = (tmp_path / "logs" / "progress.csv").read_text().splitlines()[0]
+    assert "train/critic_loss" in header and "train/actor_loss" in header
+    MADDPG.load(tmp_path / "ckpt" / "maddpg_300_steps.zip", env=env)
+
+
+class _NoLayoutEnv(gym.Env):
+    observation_space = gym.spaces.Box(0, 1, (4,))
+    action_space = gym.spaces.MultiDiscrete([2, 2])
+
+    def reset(self, *, seed=None, options=None):
+        return self.observation_space.sample(), {}
+
+    def step(self, action):
+        return self.observation_space.sample(), 0.0, False, False, {}
+
+
+class _BoxActionEnv(CueMatchingEnv):
+    def __init__(self):
+        super().__init__()
+        self.action_space = gym.spaces.Box(0, 1, (3,))
+
+
+class _NoAgentRewardsEnv(CueMatchingEnv):
+    def step(self, action):
+        obs, reward, terminated, truncated, _ = super().step(action)
+        return obs, reward, terminated, truncated, {}
+
+
+def test_bad_environments():
+    with pytest.raises(ValueError, match="has no agent layout"):
+        MADDPG(_NoLayoutEnv())
+    with pytest.raises(ValueError, match="needs a MultiDiscrete action space"):
+        MADDPG(_BoxActionEnv())
+    with pytest.raises(ValueError, match="shared_reward=True"):
+        MADDPG(_NoAgentRewardsEnv(), **FAST).learn(10)
+    MADDPG(_NoAgentRewardsEnv(), shared_reward=True, **FAST).learn(10)
+    with pytest.raises(ValueError, match="needs an environment"):
+        MADDPG()
+    with pytest.raises(ValueError, match="n_sub_policies"):
+        MADDPG(CueMatchingEnv(), n_sub_policies=0)
+
+
+def test_bad_model_files(tmp_path):
+    model = MADDPG(CueMatchingEnv(n_agents=2, n_actions=3, n_distractors=1))
+    model.save(tmp_path / "model.zip")
+    with pytest.raises(ValueError, match="trained on another env"):
+        MADDPG.load(tmp_path / "model.zip", env=CueMatchingEnv(n_agents=3))
+    # same joint spaces, other split between agents
+    with pytest.raises(ValueError, match=r"use the env .* the model was trained on"):
+        MADDPG.load(tmp_path / "model.zip", env=CueMatchingEnv(n_agents=2, n_actions=3, n_distractors=(0, 2)))
+    (tmp_path / "corrupt.zip").write_bytes(b"not a zip file" * 10)
+    with pytest.raises(ValueError, match="is not a model file"):
+        MADDPG.load(tmp_path / "corrupt.zip")
+    truncated = (tmp_path / "model.zip").read_bytes()[:200]
+    (tmp_path / "truncated.zip").write_bytes(truncated)
+    with pytest.raises(ValueError, match=r"not a model file|not a complete MADDPG model"):
+        MADDPG.load(tmp_path / "truncated.zip")

@@ -1,0 +1,45 @@
+"""The batched update of all agents equals the straightforward per-agent loop (benchmarks/update_cost.py)."""
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch as th
+
+from sb3_maddpg.common.envs import CueMatchingEnv
+from sb3_maddpg.maddpg import MADDPG
+
+_spec = importlib.util.spec_from_file_location("update_cost", Path(__file__).parents[1] / "benchmarks" / "update_cost.py")
+update_cost = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(update_cost)
+
+
+def _loop_parameters(loop, which: str) -> list[th.Tensor]:
+    return [p for m in getattr(loop, which) for p in m.parameters()]
+
+
+@pytest.mark.parametrize("share_critic", [False, True])
+@pytest.mark.parametrize("env_kwargs", [dict(n_agents=3), dict(n_agents=3, n_actions=(2, 3, 4), n_distractors=(0, 2, 1))])
+def test_batched_update_equals_per_agent_loop(share_critic, env_kwargs):
+    env = CueMatchingEnv(**env_kwargs)
+    # Gradients that are zero up to rounding (a bias before batch normalisation) become lr-sized steps
+    # under Adam's default eps; a larger eps keeps them at rounding size, real gradients still dominate
+    policy_kwargs = dict(share_critic=share_critic, optimizer_kwargs=dict(eps=1e-4))
+    model = MADDPG(env, learning_starts=200, batch_size=64, seed=1, policy_kwargs=policy_kwargs).learn(200)
+    loop = update_cost.LoopMADDPG.from_policy(model.policy)
+    for _ in range(3):
+        np.random.seed(0)
+        th.manual_seed(0)
+        model.train(gradient_steps=1, batch_size=64)
+        np.random.seed(0)
+        th.manual_seed(0)
+        loop.update(model.replay_buffer.sample(64))
+    # compare through the loop's copy of the batched weights
+    copied = update_cost.LoopMADDPG.from_policy(model.policy)
+    for which in ("actors", "critics", "actor_targets", "critic_targets"):
+        for p_loop, p_batched in zip(_loop_parameters(loop, which), _loop_parameters(copied, which), strict=True):
+            assert th.allclose(p_loop, p_batched, atol=1e-5), which
+    # the update moved the parameters (the comparison is not vacuous)
+    initial = update_cost.LoopMADDPG.from_policy(MADDPG(env, seed=1, policy_kwargs=policy_kwargs).policy)
+    assert not all(th.allclose(a, b) for a, b in zip(_loop_parameters(initial, "actors"), _loop_parameters(copied, "actors")))

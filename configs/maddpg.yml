@@ -1,5 +1,5 @@
 # MADDPG hyperparameters (rl-zoo format). `default` applies to every scenario; a scenario's entry
-# (its name or its gymnasium id) updates it. `paper` is the paper's Table 1, exactly:
+# (its name or its gymnasium id) updates it (sb3-maddpg train merges them; rl-zoo3 reads an entry alone). `paper` is the paper's Table 1, exactly:
 #   sb3-maddpg train --algo maddpg --scenario paper-standin --config-key paper --out runs/paper
 # The class defaults are Table 1 as well, so an empty entry trains the paper's configuration.
 
@@ -23,6 +23,11 @@ paper:
   env_kwargs:
     preset: paper
 
-tiny:
-  n_timesteps: 3000
-  learning_starts: 300
+# Scenario entries are keyed by gymnasium id so that rl-zoo3 (python -m sb3_maddpg.zoo) reads them too.
+sb3_maddpg/tiny-v0:
+  # 10 s decisions: 50 episodes of 30 decisions train in about half a minute and beat random control
+  n_timesteps: 1500
+  policy: MlpPolicy
+  learning_starts: 100
+  env_kwargs:
+    preset: resco

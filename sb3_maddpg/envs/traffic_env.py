@@ -21,6 +21,11 @@ from sb3_maddpg.envs.signals import SignalLayout, yellow_state
 from sb3_maddpg.envs.sumo import SUMO_ERRORS, Simulation
 
 VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
+LANE_GETTERS = {
+    VEH_NUMBER: "getLastStepVehicleNumber",
+    VEH_HALTING: "getLastStepHaltingNumber",
+    WAITING_TIME: "getWaitingTime",
+}
 SIGNAL_CONTROL = ("agents", "program")
 
 
@@ -160,6 +165,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.in_lane_index, self.out_lane_index = self._in_idx, self._out_idx
         self.observe = ObservationFunction(observation, self.signals, self._in_idx, len(lanes))
         self._n_phases = np.array([s.n_phases for s in self.signals])
+        self._green_index = [{state: k for k, state in enumerate(s.green_states)} for s in self.signals]
         self.reward_fn = RewardFunction(
             reward, self._in_idx, self._out_idx, lane_priorities(self.signals, priority_lanes), reward_weights, reward_scale
         )
@@ -255,8 +261,9 @@ class TrafficSignalEnv(ParallelEnv):
         self._last_time = None
         api = self._sim.start()
         try:
-            for lane in self._lanes:
-                api.lane.subscribe(lane, [VEH_NUMBER, VEH_HALTING, WAITING_TIME])
+            if self.backend == "traci":
+                for lane in self._lanes:
+                    api.lane.subscribe(lane, list(LANE_GETTERS))
             self._reset_signal_state()
             if self.signal_control == "agents":
                 for s in self.signals:
@@ -327,7 +334,7 @@ class TrafficSignalEnv(ParallelEnv):
         chosen = np.asarray(actions).reshape(-1)
         if chosen.shape[0] != len(self.signals):
             raise ValueError(f"expected {len(self.signals)} actions (one per traffic light), got {chosen.shape[0]}")
-        if not np.all(np.mod(chosen, 1) == 0):
+        if chosen.dtype.kind not in "iu" and not np.all(np.mod(chosen, 1) == 0):
             raise ValueError(f"actions must be whole green-phase indices, got {chosen}")
         chosen = chosen.astype(np.int64)
         bad = np.flatnonzero((chosen < 0) | (chosen >= self._n_phases))
@@ -358,11 +365,11 @@ class TrafficSignalEnv(ParallelEnv):
     def _advance(self, now: float, target: float) -> None:
         """Simulate up to ``target``, ending yellows on time; one second at a time when recording queues."""
         api = self._api
+        yellow = self._yellow_until
         if self.record_queues:
-            stops = np.arange(now + 1, target + 1)
+            stops = [float(t) for t in range(int(now) + 1, int(target) + 1)]
         else:
-            due = self._yellow_until[(self._yellow_until > now) & (self._yellow_until < target)]
-            stops = np.append(np.unique(due), target)
+            stops = [*sorted(set(yellow[(yellow > now) & (yellow < target)].tolist())), target]
         for t in stops:
             api.simulationStep(float(t))
             ending = np.flatnonzero(self._yellow_until == t)
@@ -372,31 +379,40 @@ class TrafficSignalEnv(ParallelEnv):
                 self._phase[i] = self._next_phase[i]
                 self._green_since[i] = t
             if self.record_queues:
-                halting = self._lane_values(VEH_HALTING)
+                (halting,) = self._lane_values(VEH_HALTING)
                 self.queue_history.append(float(halting[self._controlled].mean()))
         if self.signal_control == "program":
             self._read_program_phases()
 
     def _read_program_phases(self) -> None:
+        get_state = self._api.trafficlight.getRedYellowGreenState
         for i, s in enumerate(self.signals):
-            state = self._api.trafficlight.getRedYellowGreenState(s.tls_id)
-            if state in s.green_states:
-                self._phase[i] = s.green_states.index(state)
+            green = self._green_index[i].get(get_state(s.tls_id))
+            if green is not None:  # during the program's yellows the last green stays current
+                self._phase[i] = green
 
-    def _lane_values(self, var: int) -> np.ndarray:
-        results = self._api.lane.getAllSubscriptionResults()
-        return np.array([results[lane][var] for lane in self._lanes], dtype=np.float64)
+    def _lane_values(self, *variables: int) -> list[np.ndarray]:
+        """The lanes' values of some lane variables, one array per variable.
+
+        traci reads them from one subscription message; libsumo calls are in-process function
+        calls, which measured cheaper than libsumo's subscriptions (0.64 s against 0.76 s for a
+        cologne8 episode at 5 s steps, 60 lanes, plain SUMO 0.61 s).
+        """
+        api, lanes = self._api, self._lanes
+        if self.backend == "traci":
+            results = [api.lane.getAllSubscriptionResults()[lane] for lane in lanes]
+            return [np.array([r[var] for r in results], dtype=np.float64) for var in variables]
+        return [np.fromiter(map(getattr(api.lane, LANE_GETTERS[var]), lanes), np.float64, len(lanes)) for var in variables]
 
     def _read_lanes(self) -> LaneReadings:
         api = self._api
-        results = api.lane.getAllSubscriptionResults()
-        values = np.array([[r[VEH_NUMBER], r[VEH_HALTING], r[WAITING_TIME]] for r in map(results.__getitem__, self._lanes)])
+        vehicles, halting, waiting = self._lane_values(VEH_NUMBER, VEH_HALTING, WAITING_TIME)
         first_wait = np.zeros(len(self._lanes))
         # Only a halting vehicle has a waiting time, so lanes without one need no look-up.
-        for i in np.flatnonzero(values[:, 1] > 0):
+        for i in np.flatnonzero(halting):
             front = api.lane.getLastStepVehicleIDs(self._lanes[i])[-1]  # SUMO lists the front vehicle last
             first_wait[i] = api.vehicle.getWaitingTime(front)
-        self.last_readings = LaneReadings(values[:, 0], values[:, 1], values[:, 2], first_wait)
+        self.last_readings = LaneReadings(vehicles, halting, waiting, first_wait)
         return self.last_readings
 
     def _observe(self, readings: LaneReadings) -> np.ndarray:

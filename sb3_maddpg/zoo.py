@@ -1,0 +1,41 @@
+"""rl-baselines3-zoo entry point with MADDPG registered in its ALGOS table.
+
+rl-zoo3's own ``python -m rl_zoo3.train`` only accepts the algorithms of its ALGOS table, which
+it checks before importing ``--gym-packages``; this module registers MADDPG first (the pattern
+rl-zoo3 documents for SBX) and then runs rl-zoo3's trainer with the same arguments::
+
+    python -m sb3_maddpg.zoo --algo maddpg --env sb3_maddpg/tiny-v0 --gym-packages sb3_maddpg \\
+        --conf-file configs/maddpg.yml --eval-freq -1
+
+libsumo runs one simulation per process: give ``--eval-freq -1``, or ``--vec-env subproc`` so that
+the training and evaluation envs get a process each.
+"""
+
+from __future__ import annotations
+
+
+def register() -> None:
+    """Add MADDPG to rl-zoo3's ALGOS table (needs the ``zoo`` extra: ``pip install sb3-maddpg[zoo]``)."""
+    try:
+        import rl_zoo3
+        import rl_zoo3.exp_manager
+        import rl_zoo3.train
+    except ImportError as exc:
+        raise ImportError("rl-zoo3 is not installed: pip install 'sb3-maddpg[zoo]'") from exc
+    from sb3_maddpg.maddpg import MADDPG
+
+    rl_zoo3.ALGOS["maddpg"] = MADDPG
+    rl_zoo3.train.ALGOS = rl_zoo3.ALGOS
+    rl_zoo3.exp_manager.ALGOS = rl_zoo3.ALGOS
+
+
+def main() -> None:
+    """Run rl-zoo3's ``train`` with MADDPG registered."""
+    register()
+    import rl_zoo3.train
+
+    rl_zoo3.train.train()
+
+
+if __name__ == "__main__":
+    main()

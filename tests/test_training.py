@@ -1,0 +1,132 @@
+"""Training runs on the real SUMO: hyperparameter files, `sb3-maddpg train`, learning on tiny, rl-zoo3."""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from sb3_maddpg import MADDPG, make_env
+from sb3_maddpg import config as cfg
+from sb3_maddpg.cli import main
+from sb3_maddpg.evaluation import evaluate
+from sb3_maddpg.training import default_config_file, train
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def write_yaml(path: Path, data: dict) -> Path:
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_config_merges_default_and_scenario_entry_and_parses_policy_kwargs(tmp_path: Path) -> None:
+    data = {
+        "default": {"n_timesteps": 100, "batch_size": 64, "env_kwargs": {"observation": "paper"}},
+        "sb3_maddpg/tiny-v0": {
+            "batch_size": 32,
+            "policy_kwargs": "dict(net_arch=[32, 32])",
+            "env_kwargs": {"preset": "resco"},
+        },
+    }
+    resolved = cfg.resolve(data, "tiny", MADDPG)
+    assert resolved["n_timesteps"] == 100
+    assert resolved["batch_size"] == 32
+    assert resolved["policy_kwargs"] == {"net_arch": [32, 32]}
+    assert resolved["env_kwargs"] == {"observation": "paper", "preset": "resco"}
+    kwargs = cfg.constructor_kwargs({**resolved, "learning_rate": "lin_0.001"})
+    assert "n_timesteps" not in kwargs and "env_kwargs" not in kwargs
+    assert kwargs["learning_rate"](1.0) == pytest.approx(1e-3) and kwargs["learning_rate"](0.0) == pytest.approx(0.0)
+
+
+def test_shipped_config_resolves_for_every_entry() -> None:
+    data = cfg.load_file(default_config_file("maddpg"))
+    for key in data:
+        cfg.resolve(data, key, MADDPG)
+
+
+@pytest.mark.parametrize(
+    ("entry", "match"),
+    [
+        ({"batch_sise": 32}, r"unknown key 'batch_sise'.*did you mean 'batch_size'"),
+        ({"n_timesteps": "many"}, r"n_timesteps must be int"),
+        ({"env_kwargs": ["resco"]}, r"env_kwargs must be dict"),
+        ({"policy_kwargs": "dict(net_arch=[64,"}, r"policy_kwargs .* is not a valid expression"),
+        ({"n_envs": 0}, r"n_envs must be >= 1"),
+    ],
+)
+def test_bad_config_entries_are_named(entry: dict, match: str) -> None:
+    with pytest.raises(cfg.ConfigError, match=match):
+        cfg.resolve({"tiny": entry}, "tiny", MADDPG)
+
+
+def test_malformed_config_file_is_a_clear_error(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yml"
+    bad.write_text("tiny: [unclosed\n")
+    with pytest.raises(cfg.ConfigError, match="not valid YAML"):
+        cfg.load_file(bad)
+    with pytest.raises(cfg.ConfigError, match="does not exist"):
+        cfg.load_file(tmp_path / "missing.yml")
+
+
+def test_cli_train_writes_model_config_curve_and_logs_then_evaluates(tmp_path: Path, capsys) -> None:
+    conf = write_yaml(
+        tmp_path / "m.yml", {"tiny": {"learning_starts": 32, "batch_size": 32, "env_kwargs": {"preset": "resco"}}}
+    )
+    out = tmp_path / "run"
+    assert main(["train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "90", "--out", str(out), "--no-progress"]) == 0
+    assert (out / "model.zip").is_file()
+    run = yaml.safe_load((out / "config.yml").read_text())
+    assert run["algo"] == "maddpg" and run["seed"] == 0 and run["n_timesteps"] == 90
+    assert run["hyperparams"]["env_kwargs"] == {"preset": "resco"}
+    assert "libsumo" in run["versions"]
+    rows = list(csv.DictReader((out / "learning_curve.csv").open()))
+    assert [int(r["episode"]) for r in rows] == [1, 2, 3]  # 30 decisions per episode at 10 s
+    assert int(rows[-1]["timesteps"]) == 90
+    assert any((out / "tensorboard").rglob("events.out.tfevents.*"))
+    capsys.readouterr()
+    assert main(["evaluate", "--scenario", "tiny", "--controller", str(out / "model.zip")]) == 0
+    assert "average delay" in capsys.readouterr().out
+
+
+def test_bad_model_files_are_one_line_errors(tmp_path: Path, capsys) -> None:
+    corrupt = tmp_path / "model.zip"
+    corrupt.write_bytes(b"not a zip at all")
+    assert main(["evaluate", "--scenario", "tiny", "--controller", str(corrupt)]) == 2
+    assert "not a saved model" in capsys.readouterr().err
+    assert main(["evaluate", "--scenario", "tiny", "--controller", str(tmp_path / "nope.zip")]) == 2
+    assert "neither fixed, max-pressure, random nor an existing model file" in capsys.readouterr().err
+
+
+def test_model_of_another_network_is_refused(tmp_path: Path, capsys) -> None:
+    env = make_env("cologne1", end=25200 + 60)
+    model = MADDPG(env, learning_starts=10, batch_size=8, seed=0)
+    env.close()
+    model.save(tmp_path / "cologne1.zip")
+    assert main(["evaluate", "--scenario", "tiny", "--controller", str(tmp_path / "cologne1.zip")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_short_training_on_tiny_beats_random_control(tmp_path: Path) -> None:
+    """The shipped tiny configuration learns: MADDPG's delay is below random control's on unseen seeds."""
+    model_path = train("maddpg", "tiny", tmp_path, seed=0, progress_bar=False)
+    env_kwargs = {"preset": "resco"}
+    maddpg = [evaluate(str(model_path), "tiny", seed=s)["delay_mean"] for s in (10, 11, 12)]
+    random = [evaluate("random", "tiny", seed=s, env_kwargs=env_kwargs)["delay_mean"] for s in (10, 11, 12)]
+    assert np.mean(maddpg) < 0.9 * np.mean(random), (maddpg, random)
+
+
+@pytest.mark.skipif(importlib.util.find_spec("rl_zoo3") is None, reason="rl-zoo3 not installed (extra `zoo`)")
+def test_rl_zoo3_trains_maddpg(tmp_path: Path) -> None:
+    cmd = [sys.executable, "-m", "sb3_maddpg.zoo", "--algo", "maddpg", "--env", "sb3_maddpg/tiny-v0"]
+    cmd += ["--gym-packages", "sb3_maddpg", "--conf-file", str(ROOT / "configs" / "maddpg.yml"), "-n", "60"]
+    cmd += ["--eval-freq", "-1", "-f", str(tmp_path), "--seed", "0", "--log-interval", "-1"]
+    subprocess.run(cmd, check=True, cwd=tmp_path, capture_output=True, timeout=300)
+    assert list(tmp_path.rglob("sb3_maddpg-tiny-v0.zip")), sorted(p.name for p in tmp_path.rglob("*"))

@@ -31,3 +31,9 @@ sb3_maddpg/tiny-v0:
   learning_starts: 100
   env_kwargs:
     preset: resco
+
+sb3_maddpg/cologne8-v0:
+  # RESCO's settings (10 s decisions, 3 s yellow); 30 episodes of 360 decisions
+  n_timesteps: 10800
+  policy: MlpPolicy
+  learning_starts: 360

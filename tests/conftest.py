@@ -20,6 +20,21 @@ import sumo
 from sb3_maddpg.envs import JointTrafficEnv, TrafficSignalEnv, make_env, make_parallel_env
 from sb3_maddpg.envs import sumo as sumo_module
 
+# The keys every evaluation result (and its --json file) holds: DESIGN.md's CLI contract.
+RESULT_KEYS = {
+    "scenario",
+    "controller",
+    "seed",
+    "trips_completed",
+    "delay_mean",
+    "timeloss_mean",
+    "duration_mean",
+    "waiting_mean",
+    "queue_mean",
+    "teleports",
+    "series",
+}
+
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ROOT / "envs" / "tiny"
 TINY_NET = TINY / "net.net.xml"
@@ -112,34 +127,29 @@ def no_sumo_left() -> Iterator[None]:
         pytest.fail(f"the test left SUMO processes {sorted(left)} behind")
 
 
-@pytest.fixture
-def open_env() -> Iterator[Callable[..., JointTrafficEnv]]:
-    """``open_env(scenario, **kwargs)``: make_env whose envs are all closed after the test."""
-    envs: list[JointTrafficEnv] = []
+def _closing(factory: Callable[..., Any]) -> Iterator[Callable[..., Any]]:
+    """Yield ``factory``, remembering what it built, and close all of it afterwards."""
+    envs: list[Any] = []
 
-    def _open(*args: Any, **kwargs: Any) -> JointTrafficEnv:
-        env = make_env(*args, **kwargs)
-        envs.append(env)
-        return env
+    def _open(*args: Any, **kwargs: Any) -> Any:
+        envs.append(factory(*args, **kwargs))
+        return envs[-1]
 
     yield _open
     for env in envs:
         env.close()
+
+
+@pytest.fixture
+def open_env() -> Iterator[Callable[..., JointTrafficEnv]]:
+    """``open_env(scenario, **kwargs)``: make_env whose envs are all closed after the test."""
+    yield from _closing(make_env)
 
 
 @pytest.fixture
 def open_parallel() -> Iterator[Callable[..., TrafficSignalEnv]]:
     """``open_parallel(scenario, **kwargs)``: make_parallel_env whose envs are closed after the test."""
-    envs: list[TrafficSignalEnv] = []
-
-    def _open(*args: Any, **kwargs: Any) -> TrafficSignalEnv:
-        env = make_parallel_env(*args, **kwargs)
-        envs.append(env)
-        return env
-
-    yield _open
-    for env in envs:
-        env.close()
+    yield from _closing(make_parallel_env)
 
 
 @pytest.fixture

@@ -14,22 +14,10 @@ from conftest import TINY_CFG, TINY_ROUTES, add_vehicle, netgenerate, tiny_files
 from sb3_maddpg.cli import main
 from sb3_maddpg.envs import catalogue
 from sb3_maddpg.evaluation import evaluate
+from tests.conftest import RESULT_KEYS
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
-KEYS = {
-    "scenario",
-    "controller",
-    "seed",
-    "trips_completed",
-    "delay_mean",
-    "timeloss_mean",
-    "duration_mean",
-    "waiting_mean",
-    "queue_mean",
-    "teleports",
-    "series",
-}
 SCALARS = ("trips_completed", "delay_mean", "timeloss_mean", "duration_mean", "waiting_mean", "queue_mean", "teleports")
 
 
@@ -61,7 +49,7 @@ def test_evaluate_writes_the_json(tmp_path: Path, capsys) -> None:
     assert main(["evaluate", "--scenario", "tiny", "--controller", "max-pressure", "--json", str(out)]) == 0
     printed = capsys.readouterr().out
     result = json.loads(out.read_text())
-    assert KEYS <= set(result)
+    assert RESULT_KEYS <= set(result)
     assert (result["scenario"], result["controller"], result["seed"]) == ("tiny", "max-pressure", 0)
     expected = evaluate("max-pressure", "tiny", seed=0)
     assert {k: result[k] for k in SCALARS} == {k: expected[k] for k in SCALARS}
@@ -161,7 +149,7 @@ def test_console_script_evaluates(tmp_path: Path) -> None:
     )
     assert proc.returncode == 0, proc.stderr
     result = json.loads(out.read_text())
-    assert KEYS <= set(result) and (result["scenario"], result["controller"], result["seed"]) == ("tiny", "fixed", 1)
+    assert RESULT_KEYS <= set(result) and (result["scenario"], result["controller"], result["seed"]) == ("tiny", "fixed", 1)
     assert result["trips_completed"] == evaluate("fixed", "tiny", seed=1)["trips_completed"]
     assert "average delay" in proc.stdout
 

@@ -13,22 +13,10 @@ from conftest import COLOGNE8_SHORT, TINY_ROUTES
 
 from sb3_maddpg.controllers import FixedTimeController, MaxPressureController, RandomController
 from sb3_maddpg.evaluation import episode_metrics, evaluate
+from tests.conftest import RESULT_KEYS
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
-KEYS = {
-    "scenario",
-    "controller",
-    "seed",
-    "trips_completed",
-    "delay_mean",
-    "timeloss_mean",
-    "duration_mean",
-    "waiting_mean",
-    "queue_mean",
-    "teleports",
-    "series",
-}
 TRIP_FIELDS = ("depart", "departDelay", "arrival", "duration", "timeLoss", "waitingTime")
 
 
@@ -66,7 +54,7 @@ def own_episode(open_env, tmp_path: Path):
 
 def test_metrics_match_the_tripinfo(tiny_max_pressure: dict, own_episode: dict) -> None:
     m, trips = tiny_max_pressure, own_episode["trips"]
-    assert KEYS <= set(m) and (m["scenario"], m["controller"], m["seed"]) == ("tiny", "max-pressure", 0)
+    assert RESULT_KEYS <= set(m) and (m["scenario"], m["controller"], m["seed"]) == ("tiny", "max-pressure", 0)
     arrived = [t for t in trips if t["arrival"] >= 0]
     assert 0 < len(arrived) < len(trips)  # some trips were unfinished at the end: they are written too
     assert m["trips_completed"] == len(arrived)

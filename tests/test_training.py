@@ -130,3 +130,14 @@ def test_rl_zoo3_trains_maddpg(tmp_path: Path) -> None:
     cmd += ["--eval-freq", "-1", "-f", str(tmp_path), "--seed", "0", "--log-interval", "-1"]
     subprocess.run(cmd, check=True, cwd=tmp_path, capture_output=True, timeout=300)
     assert list(tmp_path.rglob("sb3_maddpg-tiny-v0.zip")), sorted(p.name for p in tmp_path.rglob("*"))
+
+
+def test_parallel_simulations_through_subprocesses(tmp_path: Path) -> None:
+    """n_envs > 1 runs one libsumo simulation per SubprocVecEnv worker."""
+    conf = write_yaml(
+        tmp_path / "m.yml", {"tiny": {"n_envs": 2, "learning_starts": 32, "batch_size": 32, "env_kwargs": {"preset": "resco"}}}
+    )
+    train("maddpg", "tiny", tmp_path / "run", config_file=conf, timesteps=120, progress_bar=False)
+    rows = list(csv.DictReader((tmp_path / "run" / "learning_curve.csv").open()))
+    assert len(rows) == 4  # 2 envs x 2 episodes of 30 decisions (SB3 counts 2 timesteps per vec step)
+    assert int(rows[-1]["timesteps"]) == 120

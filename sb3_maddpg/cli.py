@@ -1,4 +1,4 @@
-"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``, ``train``."""
+"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``, ``train``, ``compare``."""
 
 from __future__ import annotations
 
@@ -95,6 +95,27 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
     console.print(f"evaluate it: sb3-maddpg evaluate --scenario {args.scenario} --controller {model}")
 
 
+def cmd_compare(args: argparse.Namespace, console: Console) -> None:
+    from sb3_maddpg.compare import METRICS, compare, format_cell
+
+    try:
+        result = compare(
+            args.scenario, args.algos, args.out, seeds=args.seeds, timesteps=args.timesteps, progress=not args.no_progress
+        )
+    except KeyboardInterrupt:
+        console.print(f"run the same command again to resume: what finished is kept in {args.out}")
+        raise
+    settings = result["settings"]
+    table = Table(title=f"{settings['scenario']}: mean ± std over seeds {', '.join(map(str, settings['seeds']))}")
+    for col in ("controller", *(title for _, _, title, _ in METRICS), "status"):
+        table.add_column(col, justify="left" if col in ("controller", "status") else "right")
+    for row in result["rows"]:
+        cells = [format_cell(row, prefix, fmt) for _, prefix, _, fmt in METRICS]
+        table.add_row(row["controller"], *cells, row["status"])
+    console.print(table)
+    console.print(f"wrote {', '.join(p.name for p in result['files'].values())} in {args.out}")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``sb3-maddpg``."""
     parser = argparse.ArgumentParser(prog="sb3-maddpg", description=__doc__)
@@ -117,7 +138,12 @@ def build_parser() -> argparse.ArgumentParser:
     ev.set_defaults(func=cmd_evaluate)
 
     tr = sub.add_parser("train", help="train a learner on a scenario and save it")
-    tr.add_argument("--algo", default="maddpg", help="the learner (default maddpg)")
+    tr.add_argument(
+        "--algo",
+        default="maddpg",
+        help="the learner: maddpg (default), dqn (centralized, one agent for all lights), "
+        "idqn (DQN shared by the lights), ddpg (DDPG shared by the lights)",
+    )
     tr.add_argument("--scenario", required=True, help="a catalogue scenario (see `sb3-maddpg scenarios`)")
     tr.add_argument("-c", "--config", help="hyperparameter YAML in rl-zoo format (default: configs/<algo>.yml)")
     tr.add_argument("--config-key", help="entry of the YAML to use (default: the scenario's, e.g. `paper` for Table 1)")
@@ -127,6 +153,19 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (0, 1, 2)")
     tr.set_defaults(func=cmd_train)
+
+    cp = sub.add_parser("compare", help="train learners on one budget, evaluate all controllers, write the table and Fig. 6")
+    cp.add_argument("--scenario", required=True, help="a catalogue scenario (see `sb3-maddpg scenarios`)")
+    cp.add_argument(
+        "--algos",
+        default=None,
+        help="comma-separated: fixed, max-pressure, random and learners (default: fixed, max-pressure, every learner)",
+    )
+    cp.add_argument("--timesteps", type=int, help="every learner's budget (default: configs/maddpg.yml's n_timesteps)")
+    cp.add_argument("--seeds", default="0,1,2", help="training and evaluation seeds (default 0,1,2)")
+    cp.add_argument("--out", required=True, help="the comparison's folder; an existing one is resumed")
+    cp.add_argument("--no-progress", action="store_true", help="no progress bars")
+    cp.set_defaults(func=cmd_compare)
     return parser
 
 

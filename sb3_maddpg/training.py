@@ -30,14 +30,30 @@ from sb3_maddpg.envs.joint_env import make_env
 
 @dataclass(frozen=True)
 class AlgoSpec:
-    """How to train one algorithm on the joint traffic env.
+    """How to train one algorithm on the traffic envs, and how to play a trained model on the joint env.
 
     :param load_class: returns the SB3 algorithm class (imported lazily)
     :param wrap_env: turns the joint env into what the algorithm trains on (identity by default)
+    :param make_vec_env: builds the training VecEnv, ``(scenario, env_kwargs, n_envs, seed) -> VecEnv``;
+        None: ``n_envs`` joint envs, each wrapped by ``wrap_env`` and a Monitor
+    :param load_predictor: ``(model_path, joint_env) -> predictor`` whose ``predict`` gives one phase per
+        agent for a joint observation; None: ``load_class().load`` on ``wrap_env(joint_env)``
     """
 
     load_class: Callable[[], type[BaseAlgorithm]]
     wrap_env: Callable[[gym.Env], gym.Env] = lambda env: env
+    make_vec_env: Callable[[str, dict[str, Any], int, int], VecEnv] | None = None
+    load_predictor: Callable[[Path, gym.Env], Any] | None = None
+
+    def predictor(self, path: Path, env: gym.Env) -> Any:
+        """A trained model of this algorithm, ready to play the joint env.
+
+        :param path: the model's .zip
+        :param env: the joint env it will control
+        """
+        if self.load_predictor is not None:
+            return self.load_predictor(path, env)
+        return self.load_class().load(path, env=self.wrap_env(env), device="cpu")
 
 
 def _maddpg() -> type[BaseAlgorithm]:
@@ -46,7 +62,56 @@ def _maddpg() -> type[BaseAlgorithm]:
     return MADDPG
 
 
-ALGOS: dict[str, AlgoSpec] = {"maddpg": AlgoSpec(_maddpg)}
+def _dqn() -> type[BaseAlgorithm]:
+    from stable_baselines3 import DQN
+
+    return DQN
+
+
+def _ddpg() -> type[BaseAlgorithm]:
+    from sb3_maddpg.baselines import PhaseDDPG
+
+    return PhaseDDPG
+
+
+def _joint_discrete(env: gym.Env) -> gym.Env:
+    from sb3_maddpg.baselines import JointDiscreteAction
+
+    return JointDiscreteAction(env)
+
+
+def _load_joint_dqn(path: Path, env: gym.Env) -> Any:
+    from sb3_maddpg.baselines import load_joint_dqn
+
+    return load_joint_dqn(path, env)
+
+
+def _shared_vec_env(phase_scores: bool) -> Callable[[str, dict[str, Any], int, int], VecEnv]:
+    def make(scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int) -> VecEnv:
+        from sb3_maddpg.baselines import make_shared_vec_env
+
+        return make_shared_vec_env(scenario, env_kwargs, n_envs, seed, phase_scores=phase_scores)
+
+    return make
+
+
+def _load_shared(load_class: Callable[[], type[BaseAlgorithm]]) -> Callable[[Path, gym.Env], Any]:
+    def load(path: Path, env: gym.Env) -> Any:
+        from sb3_maddpg.baselines import load_shared_model
+
+        return load_shared_model(load_class(), path, env)
+
+    return load
+
+
+ALGOS: dict[str, AlgoSpec] = {
+    "maddpg": AlgoSpec(_maddpg),
+    # The paper's centralized DQN: one Discrete action over every joint phase choice.
+    "dqn": AlgoSpec(_dqn, wrap_env=_joint_discrete, load_predictor=_load_joint_dqn),
+    # One DQN / DDPG shared by all intersections (SuperSuit), each agent acting on its own observation.
+    "idqn": AlgoSpec(_dqn, make_vec_env=_shared_vec_env(phase_scores=False), load_predictor=_load_shared(_dqn)),
+    "ddpg": AlgoSpec(_ddpg, make_vec_env=_shared_vec_env(phase_scores=True), load_predictor=_load_shared(_ddpg)),
+}
 
 
 def algo_spec(name: str) -> AlgoSpec:
@@ -81,14 +146,18 @@ def versions() -> dict[str, str]:
 class LearningCurveCallback(BaseCallback):
     """Appends one CSV row per finished training episode (Monitor's episode statistics).
 
+    ``timesteps`` counts network decisions (summed over parallel simulations) for every algorithm.
+
     :param path: the CSV file
+    :param steps_per_decision: SB3 timesteps per network decision (one per agent for the shared baselines)
     """
 
     FIELDS = ("episode", "timesteps", "reward", "length", "time_s")
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, steps_per_decision: int = 1) -> None:
         super().__init__()
         self.path = path
+        self.steps_per_decision = steps_per_decision
         self.episodes = 0
 
     def _on_training_start(self) -> None:
@@ -106,7 +175,7 @@ class LearningCurveCallback(BaseCallback):
                 self._writer.writerow(
                     [
                         self.episodes,
-                        self.num_timesteps,
+                        self.num_timesteps // self.steps_per_decision,
                         f"{episode['r']:.6g}",
                         episode["l"],
                         f"{time.time() - self._start:.2f}",
@@ -120,21 +189,29 @@ class LearningCurveCallback(BaseCallback):
 
 
 def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int) -> VecEnv:
-    """The training VecEnv: ``n_envs`` joint envs, each SUMO in its own process when n_envs > 1.
+    """The training VecEnv: ``n_envs`` simulations, each SUMO in its own process when n_envs > 1.
 
-    :param algo: the algorithm (decides the env wrapper)
+    :param algo: the algorithm (decides the env: joint envs with its wrapper, or its own VecEnv)
     :param scenario: the catalogue scenario
     :param env_kwargs: arguments of :func:`sb3_maddpg.make_env`
     :param n_envs: number of parallel simulations
     :param seed: base seed (env i gets seed + i)
     """
-    wrap = algo_spec(algo).wrap_env
+    spec = algo_spec(algo)
+    wrap = spec.wrap_env
 
     def factory() -> gym.Env:
         return Monitor(wrap(make_env(scenario, **env_kwargs)))
 
-    # Build one env here first so that bad input fails in this process with a clear message.
-    make_env(scenario, **env_kwargs).close()
+    # Build one env here first so that bad input (also a joint action space too large for DQN) fails
+    # in this process, before any simulation starts, with a clear message.
+    probe = make_env(scenario, **env_kwargs)
+    try:
+        wrap(probe)
+    finally:
+        probe.close()
+    if spec.make_vec_env is not None:
+        return spec.make_vec_env(scenario, env_kwargs, n_envs, seed)
     venv: VecEnv = SubprocVecEnv([factory] * n_envs) if n_envs > 1 else DummyVecEnv([factory])
     venv.seed(seed)
     return venv
@@ -154,12 +231,12 @@ def train(
 ) -> Path:
     """Train an algorithm on a scenario and save everything into ``out_dir``; return the model's path.
 
-    :param algo: ``maddpg`` (and the baselines registered in ``ALGOS``)
+    :param algo: ``maddpg``, or a baseline: ``dqn`` (centralized), ``idqn``, ``ddpg`` (shared by the intersections)
     :param scenario: the catalogue scenario
     :param out_dir: the output folder
     :param config_file: the hyperparameter YAML (default: ``configs/<algo>.yml``)
     :param config_key: the entry to use (default: the scenario's, else ``default``)
-    :param timesteps: override of the entry's ``n_timesteps``
+    :param timesteps: override of the entry's ``n_timesteps`` (network decisions, summed over parallel simulations)
     :param seed: the run's seed
     :param progress_bar: show a progress bar
     :param verbose: SB3 verbosity
@@ -172,10 +249,10 @@ def train(
     if n_timesteps < 1:
         raise cfg.ConfigError(f"the number of timesteps must be >= 1, got {n_timesteps}")
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
     env_kwargs = hyperparams["env_kwargs"]
     venv = make_vec_env(algo, scenario, env_kwargs, hyperparams.get("n_envs", 1), seed)
     try:
+        out.mkdir(parents=True, exist_ok=True)  # after the env: bad input leaves no empty run folder
         model = algo_class(
             hyperparams.get("policy", "MlpPolicy"),
             venv,
@@ -195,7 +272,11 @@ def train(
             "versions": versions(),
         }
         write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
-        model.learn(n_timesteps, callback=LearningCurveCallback(out / "learning_curve.csv"), progress_bar=progress_bar)
+        # SB3 counts a timestep per VecEnv entry: one per network on the joint env, one per agent for the
+        # shared baselines; n_timesteps counts network decisions, so every algorithm gets the same simulation budget.
+        per_decision = venv.num_envs // hyperparams.get("n_envs", 1)
+        curve = LearningCurveCallback(out / "learning_curve.csv", per_decision)
+        model.learn(n_timesteps * per_decision, callback=curve, progress_bar=progress_bar)
         tmp = out / "model.tmp.zip"
         model.save(tmp)
         tmp.replace(out / "model.zip")  # atomic: an interrupted save never leaves half a model

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import zipfile
 from pathlib import Path
 from typing import Any
@@ -19,9 +20,9 @@ def model_env_kwargs(path: str | Path) -> dict[str, Any]:
 
 
 def load_model(path: str | Path, env: Any) -> Any:
-    """Load a model saved by ``sb3-maddpg train`` (or any MADDPG .zip) for an env.
+    """Load a model saved by ``sb3-maddpg train`` (or any MADDPG .zip) as a predictor of the joint env.
 
-    :param path: the model's .zip
+    :param path: the model's .zip (its config.yml, if any, names the algorithm; else MADDPG)
     :param env: the joint env it will control; its spaces must match the model's
     """
     path = Path(path)
@@ -30,5 +31,19 @@ def load_model(path: str | Path, env: Any) -> Any:
     if not zipfile.is_zipfile(path):
         raise ValueError(f"model file {path} is not a saved model (not a zip archive): is it corrupt or truncated?")
     run = load_run_config(path)
-    spec = algo_spec(run["algo"] if run else "maddpg")
-    return spec.load_class().load(path, env=spec.wrap_env(env), device="cpu")
+    if run is None and not _is_maddpg(path):
+        raise ValueError(
+            f"model file {path} has no config.yml beside it to name its algorithm, and it is not a MADDPG model: "
+            "keep the config.yml that `sb3-maddpg train` wrote next to it"
+        )
+    return algo_spec(run["algo"] if run else "maddpg").predictor(path, env)
+
+
+def _is_maddpg(path: Path) -> bool:
+    """Whether an SB3 .zip holds a MADDPG model (its saved policy class is one of ours)."""
+    try:
+        with zipfile.ZipFile(path) as archive:
+            data = json.loads(archive.read("data"))
+    except (KeyError, ValueError, zipfile.BadZipFile):
+        raise ValueError(f"model file {path} is not a saved SB3 model (no readable 'data' entry): is it corrupt?") from None
+    return str(data.get("policy_class", {}).get("__module__", "")).startswith("sb3_maddpg.maddpg")

@@ -22,6 +22,7 @@ import yaml
 from stable_baselines3.common.utils import LinearSchedule
 
 SPECIAL_KEYS = {"n_timesteps": int, "policy": str, "policy_kwargs": (str, dict), "env_kwargs": dict, "n_envs": int}
+COUNT_KEYS = ("n_timesteps", "n_envs")  # rl-zoo writes them as floats too (`!!float 1e6`)
 # Constructor arguments the training run sets itself.
 RESERVED = {"env", "seed", "tensorboard_log", "verbose", "device", "_init_setup_model"}
 
@@ -70,6 +71,8 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise ConfigError(f"{where}: unknown key {key!r} for {algo_class.__name__}{hint}")
         expected = SPECIAL_KEYS.get(key)
+        if key in COUNT_KEYS and isinstance(value, float) and value.is_integer():
+            continue
         if (expected is not None and not isinstance(value, expected)) or (expected is int and isinstance(value, bool)):
             names = " or ".join(t.__name__ for t in (expected if isinstance(expected, tuple) else (expected,)))
             raise ConfigError(f"{where}: {key} must be {names}, got {value!r}")
@@ -97,17 +100,33 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
     """
     for key, entry in data.items():
         check_entry(entry, algo_class, f"{source} [{key}]")
-    gym_id = scenario if "/" in scenario else f"sb3_maddpg/{scenario}-v0"
-    own = data.get(scenario, data.get(gym_id, {}))
+    name = scenario.removeprefix("sb3_maddpg/").removesuffix("-v0")
+    own = next((data[k] for k in (scenario, name, f"sb3_maddpg/{name}-v0") if k in data), {})
     merged = copy.deepcopy(dict(data.get("default", {})))
     env_kwargs = {**merged.get("env_kwargs", {}), **own.get("env_kwargs", {})}
     merged.update(copy.deepcopy(own))
     merged["env_kwargs"] = env_kwargs
+    for key in COUNT_KEYS:
+        if key in merged:
+            merged[key] = int(merged[key])
     if "policy_kwargs" in merged:
         merged["policy_kwargs"] = _policy_kwargs(merged["policy_kwargs"], f"{source} [{scenario}]")
     if "n_envs" in merged and merged["n_envs"] < 1:
         raise ConfigError(f"{source} [{scenario}]: n_envs must be >= 1, got {merged['n_envs']}")
     return merged
+
+
+def check_key(data: Mapping[str, Any], key: str, source: str) -> None:
+    """Raise a ConfigError if an entry asked for by name (``--config-key``) is not in the file.
+
+    :param data: the file's contents
+    :param key: the entry's name
+    :param source: the file's name, for the message
+    """
+    if key not in data:
+        close = difflib.get_close_matches(key, [k for k in data if k != "default"], n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else f"; its entries: {', '.join(data)}"
+        raise ConfigError(f"{source} has no entry {key!r}{hint}")
 
 
 def constructor_kwargs(hyperparams: Mapping[str, Any]) -> dict[str, Any]:

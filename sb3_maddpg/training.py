@@ -185,7 +185,13 @@ class LearningCurveCallback(BaseCallback):
         return True
 
     def _on_training_end(self) -> None:
-        self._file.close()
+        self.close()
+
+    def close(self) -> None:
+        """Close the CSV (SB3 skips ``_on_training_end`` when learning raises)."""
+        file = getattr(self, "_file", None)
+        if file is not None and not file.closed:
+            file.close()
 
 
 def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int) -> VecEnv:
@@ -244,13 +250,20 @@ def train(
     spec = algo_spec(algo)
     algo_class = spec.load_class()
     config_file = Path(config_file) if config_file else default_config_file(algo)
-    hyperparams = cfg.resolve(cfg.load_file(config_file), config_key or scenario, algo_class, source=str(config_file))
+    data = cfg.load_file(config_file)
+    if config_key is not None:
+        cfg.check_key(data, config_key, str(config_file))
+    hyperparams = cfg.resolve(data, config_key or scenario, algo_class, source=str(config_file))
     n_timesteps = int(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
     if n_timesteps < 1:
         raise cfg.ConfigError(f"the number of timesteps must be >= 1, got {n_timesteps}")
     out = Path(out_dir)
     env_kwargs = hyperparams["env_kwargs"]
     venv = make_vec_env(algo, scenario, env_kwargs, hyperparams.get("n_envs", 1), seed)
+    # SB3 counts a timestep per VecEnv entry: one per network on the joint env, one per agent for the
+    # shared baselines; n_timesteps counts network decisions, so every algorithm gets the same simulation budget.
+    per_decision = venv.num_envs // hyperparams.get("n_envs", 1)
+    curve = LearningCurveCallback(out / "learning_curve.csv", per_decision)
     try:
         out.mkdir(parents=True, exist_ok=True)  # after the env: bad input leaves no empty run folder
         model = algo_class(
@@ -272,16 +285,16 @@ def train(
             "versions": versions(),
         }
         write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
-        # SB3 counts a timestep per VecEnv entry: one per network on the joint env, one per agent for the
-        # shared baselines; n_timesteps counts network decisions, so every algorithm gets the same simulation budget.
-        per_decision = venv.num_envs // hyperparams.get("n_envs", 1)
-        curve = LearningCurveCallback(out / "learning_curve.csv", per_decision)
         model.learn(n_timesteps * per_decision, callback=curve, progress_bar=progress_bar)
         tmp = out / "model.tmp.zip"
-        model.save(tmp)
-        tmp.replace(out / "model.zip")  # atomic: an interrupted save never leaves half a model
+        try:
+            model.save(tmp)
+            tmp.replace(out / "model.zip")  # atomic: an interrupted save never leaves half a model
+        finally:
+            tmp.unlink(missing_ok=True)
     finally:
         venv.close()
+        curve.close()
     return out / "model.zip"
 
 
@@ -291,4 +304,12 @@ def load_run_config(model_path: str | Path) -> dict[str, Any] | None:
     :param model_path: the model's .zip
     """
     path = Path(model_path).with_name("config.yml")
-    return yaml.safe_load(path.read_text()) if path.is_file() else None
+    if not path.is_file():
+        return None
+    try:
+        run = yaml.safe_load(path.read_text())
+    except yaml.YAMLError:
+        run = None
+    if not isinstance(run, dict) or "algo" not in run or not isinstance(run.get("hyperparams"), dict):
+        raise cfg.ConfigError(f"{path} is not a run configuration written by `sb3-maddpg train`: restore or remove it")
+    return run

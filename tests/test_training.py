@@ -141,3 +141,18 @@ def test_parallel_simulations_through_subprocesses(tmp_path: Path) -> None:
     rows = list(csv.DictReader((tmp_path / "run" / "learning_curve.csv").open()))
     assert len(rows) == 4  # 2 envs x 2 episodes of 30 decisions (SB3 counts 2 timesteps per vec step)
     assert int(rows[-1]["timesteps"]) == 120
+
+
+def test_config_accepts_rl_zoo_floats_and_either_key_form() -> None:
+    data = {"tiny": {"n_timesteps": 1e3, "batch_size": 16}}
+    resolved = cfg.resolve(data, "sb3_maddpg/tiny-v0", MADDPG)
+    assert resolved["n_timesteps"] == 1000 and isinstance(resolved["n_timesteps"], int)
+    assert resolved["batch_size"] == 16
+    with pytest.raises(cfg.ConfigError, match="n_timesteps must be int"):
+        cfg.resolve({"tiny": {"n_timesteps": 10.5}}, "tiny", MADDPG)
+
+
+def test_misspelled_config_key_is_named(tmp_path: Path) -> None:
+    with pytest.raises(cfg.ConfigError, match=r"no entry 'paperr'; did you mean 'paper'"):
+        train("maddpg", "tiny", tmp_path / "run", config_key="paperr", timesteps=10, progress_bar=False)
+    assert not (tmp_path / "run").exists()

@@ -2,6 +2,8 @@
 
 import json
 import math
+import os
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -42,9 +44,12 @@ def write_text_atomic(path: str | Path, text: str) -> Path:
     if path.is_dir():
         raise IsADirectoryError(f"{path} is a folder: give a file name")
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
+    # A unique temporary name: two writers of the same file never share a temporary file.
+    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    tmp = Path(name)
     try:
-        tmp.write_text(text)
+        with os.fdopen(fd, "w") as file:
+            file.write(text)
         tmp.replace(path)
     finally:
         tmp.unlink(missing_ok=True)

@@ -146,7 +146,11 @@ class Simulation:
             with contextlib.redirect_stdout(io.StringIO()):  # traci prints "Retrying in 1 seconds"
                 traci.init(port, label=self._label, proc=self._proc, doSwitch=False)
         except SUMO_ERRORS as exc:
-            self._proc.wait(timeout=10)
+            try:
+                self._proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:  # SUMO hangs instead of exiting: do not leave it behind
+                self._proc.kill()
+                self._proc.wait()
             text = self.error_text(exc)
             self._proc = None
             self._stderr.close()

@@ -28,12 +28,19 @@ import numpy as np
 TRIP_FIELDS = ("depart", "departDelay", "arrival", "duration", "timeLoss", "waitingTime")
 
 
+def _parse(path: Path) -> ET.ElementTree:
+    try:
+        return ET.parse(path)
+    except (ET.ParseError, OSError) as exc:
+        raise ValueError(f"SUMO's output {path} could not be read ({exc}): did the simulation end early?") from None
+
+
 def read_tripinfo(path: Path) -> dict[str, np.ndarray]:
     """The tripinfo fields of every vehicle written by SUMO (arrival is -1 for unfinished trips).
 
     :param path: a tripinfo output file
     """
-    trips = list(ET.parse(path).getroot().iter("tripinfo"))
+    trips = list(_parse(path).getroot().iter("tripinfo"))
     table = np.array([[float(t.get(f, "nan")) for f in TRIP_FIELDS] for t in trips], dtype=np.float64)
     table = table.reshape(-1, len(TRIP_FIELDS))
     return {"id": np.array([t.get("id") for t in trips], dtype=object), **{f: table[:, i] for i, f in enumerate(TRIP_FIELDS)}}
@@ -44,7 +51,7 @@ def read_teleports(path: Path) -> int:
 
     :param path: a --statistic-output file
     """
-    el = ET.parse(path).getroot().find("teleports")
+    el = _parse(path).getroot().find("teleports")
     return int(el.get("total", 0)) if el is not None else 0
 
 

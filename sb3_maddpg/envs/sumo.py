@@ -39,6 +39,11 @@ _active_libsumo: Simulation | None = None
 _labels = itertools.count()
 
 
+def libsumo_in_use() -> bool:
+    """Whether a libsumo simulation is running in this process (libsumo allows only one)."""
+    return _active_libsumo is not None
+
+
 def sumo_binary(name: str = "sumo") -> str:
     """Path of a SUMO program (``sumo``, ``sumo-gui``, ``netconvert``, ...) of the eclipse-sumo wheel.
 

@@ -18,7 +18,7 @@ from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, Observation
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
 from sb3_maddpg.envs.signals import SignalLayout, yellow_state
-from sb3_maddpg.envs.sumo import SUMO_ERRORS, Simulation
+from sb3_maddpg.envs.sumo import SUMO_ERRORS, Simulation, libsumo_in_use
 
 VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
 LANE_GETTERS = {
@@ -39,7 +39,7 @@ def _positive_int(name: str, value: Any, minimum: int) -> int:
 def _read_signals(args: tuple[str, ...], backend: str, name: str) -> tuple[SignalLayout, ...]:
     """Read every traffic light's structure with a short-lived simulation (cached per input files)."""
     # A probe must not replace a running libsumo simulation of this process: use a subprocess then.
-    sim = Simulation(list(args), backend="traci" if backend == "libsumo" and _active_libsumo_running() else backend, name=name)
+    sim = Simulation(list(args), backend="traci" if backend == "libsumo" and libsumo_in_use() else backend, name=name)
     api = sim.start()
     try:
         tls_ids = sorted(api.trafficlight.getIDList())
@@ -48,12 +48,6 @@ def _read_signals(args: tuple[str, ...], backend: str, name: str) -> tuple[Signa
         return tuple(SignalLayout.from_sumo(api, tls) for tls in tls_ids)
     finally:
         sim.close()
-
-
-def _active_libsumo_running() -> bool:
-    from sb3_maddpg.envs import sumo as sumo_module
-
-    return sumo_module._active_libsumo is not None
 
 
 class TrafficSignalEnv(ParallelEnv):

@@ -36,3 +36,10 @@ sb3_maddpg/cologne8-v0:
   # RESCO's 100 episodes of 360 decisions; 8 lights
   n_timesteps: 36000
   learning_starts: 2880
+
+sb3_maddpg/paper-standin-v0:
+  # MADDPG's env settings (10 s decisions); 8 lights
+  n_timesteps: 10800
+  learning_starts: 2880
+  env_kwargs:
+    delta_time: 10

@@ -36,3 +36,10 @@ sb3_maddpg/cologne8-v0:
   # RESCO's 100 episodes of 360 decisions; 6,912 joint actions (4*2*3*4*3*2*3*4)
   n_timesteps: 36000
   learning_starts: 360
+
+sb3_maddpg/paper-standin-v0:
+  # MADDPG's env settings (10 s decisions); 1,152 joint actions (3*2*4*2*3*2*2*2)
+  n_timesteps: 10800
+  learning_starts: 360
+  env_kwargs:
+    delta_time: 10

@@ -40,3 +40,11 @@ sb3_maddpg/cologne8-v0:
   n_timesteps: 36000
   buffer_size: 80000
   target_update_interval: 4000
+
+sb3_maddpg/paper-standin-v0:
+  # MADDPG's env settings (10 s decisions); 8 lights
+  n_timesteps: 10800
+  buffer_size: 80000
+  target_update_interval: 4000
+  env_kwargs:
+    delta_time: 10

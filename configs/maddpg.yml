@@ -1,11 +1,14 @@
 # MADDPG hyperparameters (rl-zoo format). `default` applies to every scenario; a scenario's entry
 # (its name or its gymnasium id) updates it (sb3-maddpg train merges them; rl-zoo3 reads an entry alone). `paper` is the paper's Table 1, exactly:
 #   sb3-maddpg train --algo maddpg --scenario paper-standin --config-key paper --out runs/paper
-# The class defaults are Table 1 as well, so an empty entry trains the paper's configuration.
+# The class defaults are Table 1 as well; `default` changes only the learning-rate schedule.
 
 default:
+  # Table 1, except the learning rate: 1e-3 decayed linearly to 0 over the run (cologne8, 3 seeds:
+  # 22.68 +- 2.74 s/veh against Table 1's 27.73 +- 9.36; README "Tuning MADDPG")
   n_timesteps: 36000
   policy: MlpPolicy
+  learning_rate: lin_1e-3
 
 paper:
   n_timesteps: 3600000  # 1,000 episodes of 3,600 one-second steps, as in the paper
@@ -37,3 +40,15 @@ sb3_maddpg/cologne8-v0:
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
+
+sb3_maddpg/paper-standin-v0:
+  # Decisions every 10 s instead of the paper's 1 s (the paper's 4 s yellow and 5 s min green stay):
+  # ten times fewer decisions per episode; 30 episodes of 360 decisions. Early policies gridlock the
+  # stand-in and its rewards grow a thousandfold; the Huber loss keeps those TD errors from
+  # swamping the critics (README "Tuning MADDPG")
+  n_timesteps: 10800
+  policy: MlpPolicy
+  learning_starts: 360
+  critic_loss: huber
+  env_kwargs:
+    delta_time: 10

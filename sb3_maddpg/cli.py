@@ -78,21 +78,38 @@ def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
 
 
 def cmd_train(args: argparse.Namespace, console: Console) -> None:
-    from sb3_maddpg.training import train
+    from sb3_maddpg.training import resumable_run, train
 
-    model = train(
-        args.algo,
-        args.scenario,
-        args.out,
-        config_file=args.config,
-        config_key=args.config_key,
-        timesteps=args.timesteps,
-        seed=args.seed,
-        progress_bar=not args.no_progress,
-        verbose=args.verbose,
-    )
+    if args.resume:
+        if args.out and Path(args.out).resolve() != Path(args.resume).resolve():
+            raise ValueError(f"--resume {args.resume} is the run's folder: leave out --out {args.out}")
+        run, out = resumable_run(args.resume), args.resume
+        algo, scenario = args.algo or run["algo"], args.scenario or run["scenario"]
+        seed = run["seed"] if args.seed is None else args.seed
+    elif args.scenario is None or args.out is None:
+        raise ValueError("give --scenario NAME and --out FOLDER, or --resume FOLDER to continue an interrupted run")
+    else:
+        algo, scenario, seed, out = args.algo or "maddpg", args.scenario, args.seed or 0, args.out
+    try:
+        model = train(
+            algo,
+            scenario,
+            out,
+            config_file=args.config,
+            config_key=args.config_key,
+            timesteps=args.timesteps,
+            seed=seed,
+            checkpoint_every=args.checkpoint_every,
+            resume=bool(args.resume),
+            progress_bar=not args.no_progress,
+            verbose=args.verbose,
+        )
+    except KeyboardInterrupt:
+        if any((Path(out) / "checkpoint").glob("step-*/manifest.json")):
+            console.print(f"continue from the last checkpoint: sb3-maddpg train --resume {out}")
+        raise
     console.print(f"saved {model} (config.yml, learning_curve.csv and tensorboard/ beside it)")
-    console.print(f"evaluate it: sb3-maddpg evaluate --scenario {args.scenario} --controller {model}")
+    console.print(f"evaluate it: sb3-maddpg evaluate --scenario {scenario} --controller {model}")
 
 
 def cmd_compare(args: argparse.Namespace, console: Console) -> None:
@@ -132,24 +149,40 @@ def build_parser() -> argparse.ArgumentParser:
     where.add_argument("--end", type=int, help="episode end (s); default: the scenario's")
     where.add_argument("--preset", choices=("paper", "resco"), help="decision interval / yellow preset")
     where.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API (default libsumo)")
-    ev.add_argument("--controller", required=True, help="fixed | max-pressure | random | PATH.zip (a trained model)")
+    ev.add_argument(
+        "--controller",
+        required=True,
+        help="fixed | max-pressure | random | PATH.zip (a trained model) | pretrained:maddpg (shipped for --scenario)",
+    )
     ev.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
     ev.add_argument("--json", help="also write the metrics and the per-minute series to this JSON file")
     ev.set_defaults(func=cmd_evaluate)
 
-    tr = sub.add_parser("train", help="train a learner on a scenario and save it")
+    tr = sub.add_parser("train", help="train a learner on a scenario and save it (or resume an interrupted training)")
     tr.add_argument(
         "--algo",
-        default="maddpg",
         help="the learner: maddpg (default), dqn (centralized, one agent for all lights), "
         "idqn (DQN shared by the lights), ddpg (DDPG shared by the lights)",
     )
-    tr.add_argument("--scenario", required=True, help="a catalogue scenario (see `sb3-maddpg scenarios`)")
+    tr.add_argument("--scenario", help="a catalogue scenario (see `sb3-maddpg scenarios`); required unless --resume")
     tr.add_argument("-c", "--config", help="hyperparameter YAML in rl-zoo format (default: configs/<algo>.yml)")
     tr.add_argument("--config-key", help="entry of the YAML to use (default: the scenario's, e.g. `paper` for Table 1)")
     tr.add_argument("--timesteps", type=int, help="override the config's n_timesteps")
-    tr.add_argument("--seed", type=int, default=0, help="seed (default 0)")
-    tr.add_argument("--out", required=True, help="output folder (model.zip, config.yml, learning_curve.csv, tensorboard/)")
+    tr.add_argument("--seed", type=int, help="seed (default 0)")
+    tr.add_argument(
+        "--out", help="output folder (model.zip, config.yml, learning_curve.csv, tensorboard/); required unless --resume"
+    )
+    tr.add_argument(
+        "--checkpoint-every",
+        type=int,
+        metavar="N",
+        help="save a resumable checkpoint into OUT/checkpoint/ every N network decisions (the unit of --timesteps)",
+    )
+    tr.add_argument(
+        "--resume",
+        metavar="OUT",
+        help="continue the interrupted run in OUT from its last checkpoint, with the settings of OUT/config.yml",
+    )
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (0, 1, 2)")
     tr.set_defaults(func=cmd_train)

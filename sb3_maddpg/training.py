@@ -2,7 +2,8 @@
 
 ``train(...)`` writes into its output folder: ``model.zip``, ``config.yml`` (the resolved
 hyperparameters, the environment settings, the seed and the package versions), the per-episode
-``learning_curve.csv`` and TensorBoard logs under ``tensorboard/``.
+``learning_curve.csv``, TensorBoard logs under ``tensorboard/`` and, while it trains with
+``checkpoint_every``, resumable checkpoints under ``checkpoint/`` (see :mod:`sb3_maddpg.checkpoint`).
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from __future__ import annotations
 import csv
 import importlib.metadata
 import platform
+import shutil
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -19,11 +21,20 @@ from typing import Any
 import gymnasium as gym
 import yaml
 from stable_baselines3.common.base_class import BaseAlgorithm
-from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from sb3_maddpg import config as cfg
+from sb3_maddpg.checkpoint import (
+    Checkpoint,
+    CheckpointCallback,
+    CheckpointError,
+    EpisodeSeeds,
+    RestoreRandomState,
+    latest_checkpoint,
+    write_atomic,
+)
 from sb3_maddpg.common.utils import data_dir, write_text_atomic
 from sb3_maddpg.envs.joint_env import make_env
 
@@ -144,27 +155,42 @@ def versions() -> dict[str, str]:
 
 
 class LearningCurveCallback(BaseCallback):
-    """Appends one CSV row per finished training episode (Monitor's episode statistics).
+    """Appends one CSV row per finished training episode (Monitor's episode statistics plus the traffic's health).
 
     ``timesteps`` counts network decisions (summed over parallel simulations) for every algorithm.
+    ``teleports``, ``gridlock`` (1: the episode was cut off because the network deadlocked) and
+    ``sim_error`` (SUMO's message when it crashed and the episode was cut short) come from the
+    episode's last ``info`` (the first agent's, for the shared baselines); TensorBoard gets them as
+    ``traffic/teleports``, ``traffic/gridlocks`` and ``traffic/sim_errors``, per episode, averaged
+    over each log interval.
 
     :param path: the CSV file
     :param steps_per_decision: SB3 timesteps per network decision (one per agent for the shared baselines)
+    :param episodes: episodes the CSV already holds (a resumed run appends after them)
+    :param elapsed: training seconds before this run (a resumed run's ``time_s`` goes on from there)
     """
 
-    FIELDS = ("episode", "timesteps", "reward", "length", "time_s")
+    FIELDS = ("episode", "timesteps", "reward", "length", "time_s", "teleports", "gridlock", "sim_error")
 
-    def __init__(self, path: Path, steps_per_decision: int = 1) -> None:
+    def __init__(self, path: Path, steps_per_decision: int = 1, episodes: int = 0, elapsed: float = 0.0) -> None:
         super().__init__()
         self.path = path
         self.steps_per_decision = steps_per_decision
-        self.episodes = 0
+        self.episodes = episodes
+        self._elapsed_before = elapsed
+        self._start = time.time()
+
+    @property
+    def elapsed(self) -> float:
+        """Training seconds so far."""
+        return self._elapsed_before + time.time() - self._start
 
     def _on_training_start(self) -> None:
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._file = self.path.open("w", newline="")
+        self._file = self.path.open("a" if self.episodes else "w", newline="")
         self._writer = csv.writer(self._file)
-        self._writer.writerow(self.FIELDS)
+        if not self.episodes:
+            self._writer.writerow(self.FIELDS)
         self._start = time.time()
 
     def _on_step(self) -> bool:
@@ -172,16 +198,24 @@ class LearningCurveCallback(BaseCallback):
             episode = info.get("episode")
             if episode is not None:
                 self.episodes += 1
+                teleports, gridlock = int(info.get("teleports", 0)), bool(info.get("gridlock", False))
+                error = " ".join(str(info.get("sim_error", "")).split())
                 self._writer.writerow(
                     [
                         self.episodes,
                         self.num_timesteps // self.steps_per_decision,
                         f"{episode['r']:.6g}",
                         episode["l"],
-                        f"{time.time() - self._start:.2f}",
+                        f"{self.elapsed:.2f}",
+                        teleports,
+                        int(gridlock),
+                        error,
                     ]
                 )
                 self._file.flush()
+                self.logger.record_mean("traffic/teleports", teleports)
+                self.logger.record_mean("traffic/gridlocks", int(gridlock))
+                self.logger.record_mean("traffic/sim_errors", int(bool(error)))
         return True
 
     def _on_training_end(self) -> None:
@@ -194,20 +228,23 @@ class LearningCurveCallback(BaseCallback):
             file.close()
 
 
-def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int) -> VecEnv:
+def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int | None) -> VecEnv:
     """The training VecEnv: ``n_envs`` simulations, each SUMO in its own process when n_envs > 1.
+
+    Joint envs draw their episode seeds through :class:`~sb3_maddpg.checkpoint.EpisodeSeeds`, so
+    that checkpoints can save where each env's seed stream is.
 
     :param algo: the algorithm (decides the env: joint envs with its wrapper, or its own VecEnv)
     :param scenario: the catalogue scenario
     :param env_kwargs: arguments of :func:`sb3_maddpg.make_env`
     :param n_envs: number of parallel simulations
-    :param seed: base seed (env i gets seed + i)
+    :param seed: base seed (env i gets seed + i); None: no seed (a resumed run restores the envs' seed streams)
     """
     spec = algo_spec(algo)
     wrap = spec.wrap_env
 
     def factory() -> gym.Env:
-        return Monitor(wrap(make_env(scenario, **env_kwargs)))
+        return Monitor(wrap(EpisodeSeeds(make_env(scenario, **env_kwargs), env_kwargs.get("sumo_seed"))))
 
     # Build one env here first so that bad input (also a joint action space too large for DQN) fails
     # in this process, before any simulation starts, with a clear message.
@@ -219,7 +256,8 @@ def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: i
     if spec.make_vec_env is not None:
         return spec.make_vec_env(scenario, env_kwargs, n_envs, seed)
     venv: VecEnv = SubprocVecEnv([factory] * n_envs) if n_envs > 1 else DummyVecEnv([factory])
-    venv.seed(seed)
+    if seed is not None:
+        venv.seed(seed)
     return venv
 
 
@@ -232,10 +270,22 @@ def train(
     config_key: str | None = None,
     timesteps: int | None = None,
     seed: int = 0,
+    checkpoint_every: int | None = None,
+    resume: bool = False,
     progress_bar: bool = True,
     verbose: int = 0,
 ) -> Path:
     """Train an algorithm on a scenario and save everything into ``out_dir``; return the model's path.
+
+    With ``resume``, an interrupted run continues from the last complete checkpoint in
+    ``out_dir/checkpoint/``: model, replay buffer, counters and random generators as they were, the
+    learning curve cut back to the checkpoint's episodes, until the run's total ``n_timesteps``. The
+    settings are the run's (``config.yml`` and the saved model; the hyperparameter file is not read
+    again); ``algo``, ``scenario``, ``seed`` and any of ``config_file``, ``config_key``,
+    ``timesteps`` given must match them. The episode interrupted by the kill is lost: each env
+    starts it again from its beginning (same SUMO seed for MADDPG and DQN, whose resumed run then
+    retraces the uninterrupted one when the checkpoint fell on an episode end; a new seed for the
+    shared baselines, whose SuperSuit envs do not expose their seed streams).
 
     :param algo: ``maddpg``, or a baseline: ``dqn`` (centralized), ``idqn``, ``ddpg`` (shared by the intersections)
     :param scenario: the catalogue scenario
@@ -244,58 +294,127 @@ def train(
     :param config_key: the entry to use (default: the scenario's, else ``default``)
     :param timesteps: override of the entry's ``n_timesteps`` (network decisions, summed over parallel simulations)
     :param seed: the run's seed
+    :param checkpoint_every: save a checkpoint every this many network decisions (None: none; a
+        resumed run keeps its run's unless given); the checkpoints are removed when the run finishes
+    :param resume: continue the interrupted run in ``out_dir`` instead of starting one
     :param progress_bar: show a progress bar
     :param verbose: SB3 verbosity
     """
     spec = algo_spec(algo)
     algo_class = spec.load_class()
-    config_file = Path(config_file) if config_file else default_config_file(algo)
-    data = cfg.load_file(config_file)
-    if config_key is not None:
-        cfg.check_key(data, config_key, str(config_file))
-    hyperparams = cfg.resolve(data, config_key or scenario, algo_class, source=str(config_file))
-    n_timesteps = int(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
-    if n_timesteps < 1:
-        raise cfg.ConfigError(f"the number of timesteps must be >= 1, got {n_timesteps}")
     out = Path(out_dir)
-    env_kwargs = hyperparams["env_kwargs"]
-    venv = make_vec_env(algo, scenario, env_kwargs, hyperparams.get("n_envs", 1), seed)
+    checkpoints = out / "checkpoint"
+    checkpoint: Checkpoint | None = None
+    if resume:
+        given = {"config_file": config_file, "config_key": config_key, "n_timesteps": timesteps}
+        run = resumable_run(out, algo=algo, scenario=scenario, seed=seed, **given)
+        checkpoint = latest_checkpoint(checkpoints)
+        if checkpoint is None:
+            raise CheckpointError(
+                f"{out} has no complete checkpoint to resume from (runs keep them in {checkpoints} while they train "
+                "with --checkpoint-every, and remove them when they finish): train it again without --resume"
+            )
+        hyperparams, n_timesteps = run["hyperparams"], int(run["n_timesteps"])
+        if checkpoint_every is None:
+            checkpoint_every = run.get("checkpoint_every")
+    else:
+        config_file = Path(config_file) if config_file else default_config_file(algo)
+        data = cfg.load_file(config_file)
+        if config_key is not None:
+            cfg.check_key(data, config_key, str(config_file))
+        hyperparams = cfg.resolve(data, config_key or scenario, algo_class, source=str(config_file))
+        n_timesteps = int(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
+        if n_timesteps < 1:
+            raise cfg.ConfigError(f"the number of timesteps must be >= 1, got {n_timesteps}")
+        if any(checkpoints.glob("step-*/manifest.json")):
+            raise CheckpointError(
+                f"{out} holds a checkpoint of an unfinished run: continue it with `sb3-maddpg train --resume {out}`, "
+                f"or delete {checkpoints} to start over"
+            )
+    if checkpoint_every is not None and checkpoint_every < 1:
+        raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
+    env_kwargs, n_envs = hyperparams["env_kwargs"], hyperparams.get("n_envs", 1)
+    venv = make_vec_env(algo, scenario, env_kwargs, n_envs, seed if checkpoint is None else checkpoint.env_seed(seed))
     # SB3 counts a timestep per VecEnv entry: one per network on the joint env, one per agent for the
     # shared baselines; n_timesteps counts network decisions, so every algorithm gets the same simulation budget.
-    per_decision = venv.num_envs // hyperparams.get("n_envs", 1)
-    curve = LearningCurveCallback(out / "learning_curve.csv", per_decision)
+    per_decision = venv.num_envs // n_envs
+    curve_path = out / "learning_curve.csv"
+    if checkpoint is None:
+        curve = LearningCurveCallback(curve_path, per_decision)
+    else:
+        curve = LearningCurveCallback(curve_path, per_decision, checkpoint.episodes, checkpoint.state["elapsed"])
     try:
-        out.mkdir(parents=True, exist_ok=True)  # after the env: bad input leaves no empty run folder
-        model = algo_class(
-            hyperparams.get("policy", "MlpPolicy"),
-            venv,
-            seed=seed,
-            verbose=verbose,
-            tensorboard_log=str(out / "tensorboard"),
-            **cfg.constructor_kwargs(hyperparams),
+        callbacks: list[BaseCallback] = [curve]
+        if checkpoint is None:
+            out.mkdir(parents=True, exist_ok=True)  # after the env: bad input leaves no empty run folder
+            shutil.rmtree(checkpoints, ignore_errors=True)  # partial checkpoints an earlier run left
+            model = algo_class(
+                hyperparams.get("policy", "MlpPolicy"),
+                venv,
+                seed=seed,
+                verbose=verbose,
+                tensorboard_log=str(out / "tensorboard"),
+                **cfg.constructor_kwargs(hyperparams),
+            )
+            resolved = {
+                "algo": algo,
+                "scenario": scenario,
+                "seed": seed,
+                "n_timesteps": n_timesteps,
+                "config_file": str(config_file),
+                "config_key": config_key,
+                "checkpoint_every": checkpoint_every,
+                "hyperparams": {k: v for k, v in hyperparams.items() if k != "policy_kwargs"},
+                "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
+                "versions": versions(),
+            }
+            write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
+        else:
+            checkpoint.restore_envs(venv)
+            model = checkpoint.load_model(algo_class, venv, verbose=verbose, tensorboard_log=str(out / "tensorboard"))
+            # The curve as it was at the checkpoint: rows of episodes finished after it are dropped.
+            write_atomic(curve_path, lambda path: shutil.copyfile(checkpoint.folder / "learning_curve.csv", path))
+            callbacks.append(RestoreRandomState(checkpoint.state))
+        if checkpoint_every is not None:
+            callbacks.append(CheckpointCallback(checkpoints, checkpoint_every, curve))
+        model.learn(
+            n_timesteps * per_decision - model.num_timesteps,
+            callback=CallbackList(callbacks),
+            progress_bar=progress_bar,
+            reset_num_timesteps=checkpoint is None,
         )
-        resolved = {
-            "algo": algo,
-            "scenario": scenario,
-            "seed": seed,
-            "n_timesteps": n_timesteps,
-            "config_file": str(config_file),
-            "hyperparams": {k: v for k, v in hyperparams.items() if k != "policy_kwargs"},
-            "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
-            "versions": versions(),
-        }
-        write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
-        model.learn(n_timesteps * per_decision, callback=curve, progress_bar=progress_bar)
-        tmp = out / "model.tmp.zip"
-        try:
-            model.save(tmp)
-            tmp.replace(out / "model.zip")  # atomic: an interrupted save never leaves half a model
-        finally:
-            tmp.unlink(missing_ok=True)
+        write_atomic(out / "model.zip", model.save)  # an interrupted save never leaves half a model
+        shutil.rmtree(checkpoints, ignore_errors=True)  # the run is complete: nothing is left to resume
     finally:
         venv.close()
         curve.close()
     return out / "model.zip"
+
+
+def resumable_run(out_dir: str | Path, **expected: Any) -> dict[str, Any]:
+    """The settings (``config.yml``) of the run in ``out_dir``, for :func:`train` to resume it.
+
+    :param out_dir: the run's folder
+    :param expected: settings the caller asks for (``algo=``, ``seed=``, ...; None: any): a
+        :class:`~sb3_maddpg.checkpoint.CheckpointError` unless the run has them
+    """
+    out = Path(out_dir)
+    run = load_run_config(out / "model.zip")
+    if run is None:
+        raise CheckpointError(
+            f"{out} has no config.yml of a `sb3-maddpg train` run: nothing to resume; "
+            f"start one with `sb3-maddpg train --scenario NAME --out {out}`"
+        )
+    for key, value in expected.items():
+        if value is None:
+            continue
+        same = Path(value).resolve() == Path(run[key]).resolve() if key == "config_file" else run.get(key) == value
+        if not same:
+            raise CheckpointError(
+                f"the run in {out} has {key} {run.get(key)!r}, not {value!r}: resume it without that setting "
+                "(its config.yml has the run's), or train into another folder"
+            )
+    return run
 
 
 def load_run_config(model_path: str | Path) -> dict[str, Any] | None:

@@ -70,6 +70,16 @@ def add_vehicle(route_text: str, xml: str) -> str:
     return replace_once(route_text, "</routes>", f"    {xml}\n</routes>")
 
 
+# A vehicle over an edge the network lacks, due late: SUMO reads routes ahead in steps, so it
+# rejects the vehicle mid-episode (in the step after t=204 s), not at start-up.
+LATE_UNKNOWN_EDGE = '<vehicle id="late" depart="299"><route edges="bottom0A0 NOPE"/></vehicle>'
+
+
+def rejected_mid_run_files(tmp_path: Path) -> tuple[Path, Path]:
+    """The tiny scenario with a vehicle that SUMO rejects mid-episode (see ``LATE_UNKNOWN_EDGE``)."""
+    return tiny_files(tmp_path, route_edit=lambda t: add_vehicle(t, LATE_UNKNOWN_EDGE))
+
+
 def netgenerate(tmp_path: Path, *args: str) -> Path:
     """A network built by SUMO's netgenerate (``--grid --grid.number 2`` plus ``args``)."""
     out = tmp_path / "grid.net.xml"

@@ -15,8 +15,8 @@ from conftest import (
     TINY_CFG,
     TINY_NET,
     TINY_ROUTES,
-    add_vehicle,
     netgenerate,
+    rejected_mid_run_files,
     replace_once,
     run_episode,
     sumo_children,
@@ -357,8 +357,7 @@ def test_route_over_unknown_edge_at_start(tmp_path: Path) -> None:
 @pytest.mark.parametrize("backend", ["libsumo", "traci"])
 def test_route_over_unknown_edge_during_the_episode(tmp_path: Path, backend: str) -> None:
     """A vehicle loaded late (SUMO reads routes ahead in steps) fails mid-episode: a clear error, SUMO closed."""
-    bad = '<vehicle id="late" depart="299"><route edges="bottom0A0 NOPE"/></vehicle>'
-    net, routes = tiny_files(tmp_path, route_edit=lambda t: add_vehicle(t, bad))
+    net, routes = rejected_mid_run_files(tmp_path)
     env = make_env(net_file=net, route_file=routes, backend=backend)
     try:
         env.reset(seed=0)
@@ -418,6 +417,13 @@ def test_unknown_scenario_suggests_the_right_name() -> None:
         ({"delta_time": True}, ScenarioError, "delta_time=True is invalid"),
         ({"yellow_time": -1}, ScenarioError, "yellow_time=-1 is invalid"),
         ({"min_green": -2}, ScenarioError, "min_green=-2 is invalid"),
+        ({"delta_time": float("inf")}, ScenarioError, "delta_time=inf is invalid"),
+        ({"delta_time": float("nan")}, ScenarioError, "delta_time=nan is invalid"),
+        ({"time_to_teleport": 1.5}, ScenarioError, "time_to_teleport=1.5 is invalid"),
+        ({"time_to_teleport": -2}, ScenarioError, "time_to_teleport=-2 is invalid"),
+        ({"gridlock_cutoff": 0}, ScenarioError, "gridlock_cutoff=0 is invalid"),
+        ({"gridlock_cutoff": "60"}, ScenarioError, "gridlock_cutoff='60' is invalid"),
+        ({"on_sim_error": "ignore"}, ScenarioError, "unknown on_sim_error 'ignore': use one of 'raise', 'restart'"),
         ({"observation": "pixels"}, ScenarioError, "unknown observation 'pixels'"),
         ({"reward": "speed"}, ScenarioError, "unknown reward 'speed'"),
         ({"signal_control": "manual"}, ScenarioError, "unknown signal_control 'manual'"),
@@ -481,8 +487,7 @@ def test_no_sumo_process_is_left_after_failures(tmp_path: Path, failure: str) ->
         with pytest.raises(ScenarioError, match="green phase"):
             make_env(net_file=net, route_file=routes, backend="traci")
     else:
-        bad = '<vehicle id="late" depart="299"><route edges="bottom0A0 NOPE"/></vehicle>'
-        net, routes = tiny_files(tmp_path, route_edit=lambda t: add_vehicle(t, bad))
+        net, routes = rejected_mid_run_files(tmp_path)
         env = make_env(net_file=net, route_file=routes, backend="traci")
         env.reset(seed=0)
         assert len(sumo_children() - before) == 1

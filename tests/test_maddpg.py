@@ -29,8 +29,9 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         (HETEROGENEOUS, {}),
         (dict(n_agents=3, n_actions=4), dict(policy_kwargs=dict(share_critic=True))),
         (dict(n_agents=3), dict(n_sub_policies=2)),
+        (dict(n_agents=3, n_actions=3), dict(critic_loss="huber")),
     ],
-    ids=["separate-critics", "heterogeneous", "shared-critic", "ensemble"],
+    ids=["separate-critics", "heterogeneous", "shared-critic", "ensemble", "huber-critic-loss"],
 )
 def test_reaches_the_optimum(env_kwargs, model_kwargs):
     env = CueMatchingEnv(**env_kwargs)
@@ -46,7 +47,9 @@ def test_constructors_and_defaults():
     model = MADDPG(env)
     assert (model.batch_size, model.buffer_size, model.gamma, model.tau) == (512, 100_000, 0.95, 0.01)
     assert (model.learning_rate, model.noise_std, model.reward_scale, model.max_grad_norm) == (1e-3, 0.01, 1.0, 1.0)
-    assert model.policy.actor_arch == model.policy.critic_arch == [64, 64]
+    assert model.policy.actor_arch == model.policy.critic_arch == [64, 64] and model.critic_loss == "mse"
+    with pytest.raises(ValueError, match="critic_loss must be one of 'mse', 'huber', got 'l2'"):
+        MADDPG(env, critic_loss="l2")
     assert isinstance(model.policy.actor.hidden[1], th.nn.LeakyReLU)
     assert isinstance(MADDPG("MlpPolicy", env).policy, MlpPolicy)
     assert isinstance(MADDPG(MlpPolicy, DummyVecEnv([_make_env])).policy, MlpPolicy)

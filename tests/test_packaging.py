@@ -1,4 +1,4 @@
-"""The built package carries the scenario catalogue, so `pip install .` users get the scenarios."""
+"""The built package carries the scenarios, the configs and the pretrained policies: `pip install .` users get them."""
 
 import subprocess
 import sys
@@ -21,4 +21,8 @@ def test_wheel_contains_scenarios(tmp_path: Path) -> None:
         assert f"sb3_maddpg/scenarios/{scenario}/routes.rou.xml" in names
     assert "sb3_maddpg/version.txt" in names
     assert "sb3_maddpg/configs/maddpg.yml" in names
+    # the shipped policies (sb3-maddpg evaluate --controller pretrained:maddpg)
+    for scenario in ("cologne8", "paper-standin"):
+        assert f"sb3_maddpg/pretrained/{scenario}/maddpg.yml" in names
+        assert f"sb3_maddpg/pretrained/{scenario}/maddpg_seed0.pt" in names
     assert not any(n.startswith("envs/") for n in names), "no top-level envs package may be installed"

@@ -145,7 +145,7 @@ def test_priority_edge_means_all_its_lanes_on_cologne8(open_env) -> None:
         ({"reward_weights": {"b1": -0.01}}, "reward weight b1=-0.01 is invalid"),
         ({"reward_weights": {"a1": math.nan}}, "reward weight a1=nan is invalid"),
         ({"reward_weights": {"b1": "0.1"}}, "reward weight b1='0.1' is invalid"),
-        ({"reward_weights": {"a3": 1.0, "c": 2}}, r"unknown reward weight\(s\) a3, c"),
+        ({"reward_weights": {"a3": 1.0, "c": 2}}, r"unknown reward weight\(s\) 'a3', 'c'"),
         ({"reward_scale": 0}, "reward_scale=0 is invalid"),
         ({"reward_scale": -1.0}, "reward_scale=-1.0 is invalid"),
         ({"reward_scale": math.inf}, "reward_scale=inf is invalid"),

@@ -6,11 +6,13 @@ import csv
 import importlib.util
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_maddpg import MADDPG, make_env
 from sb3_maddpg import config as cfg
@@ -19,6 +21,8 @@ from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.training import default_config_file, train
 
 ROOT = Path(__file__).resolve().parents[1]
+# Fast settings every learner accepts: learning starts within the first episode of tiny.
+FAST = {"tiny": {"learning_starts": 32, "batch_size": 32, "buffer_size": 2000, "env_kwargs": {"preset": "resco"}}}
 
 
 def write_yaml(path: Path, data: dict) -> Path:
@@ -102,6 +106,52 @@ def test_bad_model_files_are_one_line_errors(tmp_path: Path, capsys) -> None:
     assert "not a saved model" in capsys.readouterr().err
     assert main(["evaluate", "--scenario", "tiny", "--controller", str(tmp_path / "nope.zip")]) == 2
     assert "neither fixed, max-pressure, random nor an existing model file" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("damage", ["truncated", "flipped byte"])
+def test_damaged_trained_model_is_a_one_line_error_naming_it(tmp_path: Path, damage: str, capsys) -> None:
+    model = train(
+        "dqn", "tiny", tmp_path / "run", config_file=write_yaml(tmp_path / "d.yml", FAST), timesteps=30, progress_bar=False
+    )
+    data = bytearray(model.read_bytes())
+    with zipfile.ZipFile(model) as archive:
+        policy = archive.getinfo("policy.pth")
+    if damage == "truncated":
+        data = data[: len(data) // 2]
+    else:  # inside the compressed weights: the archive's directory is intact
+        data[policy.header_offset + 30 + len(policy.filename) + policy.compress_size // 2] ^= 0xFF
+    model.write_bytes(bytes(data))
+    capsys.readouterr()
+    assert main(["evaluate", "--scenario", "tiny", "--controller", str(model)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err and str(model) in err
+
+
+@pytest.mark.parametrize("algo", ["maddpg", "dqn", "ddpg"])
+def test_same_seed_gives_the_same_learning_curve(tmp_path: Path, algo: str) -> None:
+    """Three episodes, learning from the second decision batch on: exploration, updates and traffic repeat exactly."""
+    conf = write_yaml(tmp_path / "fast.yml", FAST)
+    curves = []
+    for run in ("a", "b"):
+        train(algo, "tiny", tmp_path / run, config_file=conf, timesteps=90, seed=3, progress_bar=False)
+        rows = list(csv.DictReader((tmp_path / run / "learning_curve.csv").open()))
+        curves.append([{k: v for k, v in row.items() if k != "time_s"} for row in rows])
+    assert len(curves[0]) == 3 and curves[0] == curves[1]
+
+
+@pytest.mark.parametrize(("algo", "timesteps"), [("maddpg", 120), ("idqn", 30)])
+def test_learning_curve_and_tensorboard_report_teleports(tmp_path: Path, algo: str, timesteps: int) -> None:
+    """A 1 s teleport time makes SUMO teleport waiting vehicles; the shared baselines report the first agent's info."""
+    conf = write_yaml(tmp_path / "t.yml", {"tiny": {**FAST["tiny"], "env_kwargs": {"preset": "resco", "time_to_teleport": 1}}})
+    train(algo, "tiny", tmp_path / "run", config_file=conf, timesteps=timesteps, progress_bar=False)
+    rows = list(csv.DictReader((tmp_path / "run" / "learning_curve.csv").open()))
+    assert list(rows[0])[:5] == ["episode", "timesteps", "reward", "length", "time_s"]  # compare.py and plots read these
+    assert all(int(r["teleports"]) > 0 and r["gridlock"] == "0" and r["sim_error"] == "" for r in rows)
+    (events,) = (tmp_path / "run" / "tensorboard").rglob("events.out.tfevents.*")
+    accumulator = EventAccumulator(str(events))
+    accumulator.Reload()
+    assert {"traffic/teleports", "traffic/gridlocks", "traffic/sim_errors"} <= set(accumulator.Tags()["scalars"])
+    assert accumulator.Scalars("traffic/teleports")[-1].value > 0
 
 
 def test_model_of_another_network_is_refused(tmp_path: Path, capsys) -> None:

@@ -4,6 +4,7 @@ import json
 import math
 import os
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -34,26 +35,43 @@ def _json_safe(value: Any) -> Any:
     return value
 
 
-def write_text_atomic(path: str | Path, text: str) -> Path:
-    """Write a file so that readers see the old or the new content, never half of it.
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def write_atomic(path: str | Path, write: Callable[[Path], Any]) -> Path:
+    """Write a file through ``write(temporary path)``, then rename it into place: readers see the old or the new file.
 
     :param path: the file
-    :param text: its new content
+    :param write: writes the content to the path it is given
     """
     path = Path(path)
     if path.is_dir():
         raise IsADirectoryError(f"{path} is a folder: give a file name")
     path.parent.mkdir(parents=True, exist_ok=True)
-    # A unique temporary name: two writers of the same file never share a temporary file.
-    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    # Same folder (rename stays atomic), unique name (two writers never share a temporary file), same
+    # suffix (SB3 appends .zip/.pkl to a name without one).
+    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
+    os.close(fd)
     tmp = Path(name)
     try:
-        with os.fdopen(fd, "w") as file:
-            file.write(text)
-        tmp.replace(path)
+        write(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp's 0600 would make results unreadable to others
+        os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
     return path
+
+
+def write_text_atomic(path: str | Path, text: str) -> Path:
+    """Write a text file atomically (see :func:`write_atomic`).
+
+    :param path: the file
+    :param text: its new content
+    """
+    return write_atomic(path, lambda tmp: tmp.write_text(text))
 
 
 def write_json_atomic(path: str | Path, data: Any) -> Path:

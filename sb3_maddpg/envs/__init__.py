@@ -2,7 +2,7 @@
 
 import gymnasium as gym
 
-from sb3_maddpg.envs.errors import ScenarioError, SimulationError
+from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWarning
 from sb3_maddpg.envs.joint_env import JointTrafficEnv, make_env, make_parallel_env
 from sb3_maddpg.envs.scenarios import PRESETS, Scenario, catalogue, get_scenario
 from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
@@ -13,6 +13,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "SimulationError",
+    "SimulationWarning",
     "TrafficSignalEnv",
     "catalogue",
     "get_scenario",

@@ -1,7 +1,7 @@
-"""Errors raised for bad scenarios and for simulations that fail.
+"""Errors raised for bad scenarios and for simulations that fail, and the warning for degenerate episodes.
 
-Both derive from built-in exception types so that generic handlers keep working; the CLI prints
-their message as one line and exits non-zero.
+They derive from built-in types so that generic handlers and warning filters keep working; the CLI
+prints an error's message as one line and exits non-zero.
 """
 
 
@@ -11,3 +11,7 @@ class ScenarioError(ValueError):
 
 class SimulationError(RuntimeError):
     """SUMO failed or died while a simulation was starting or running."""
+
+
+class SimulationWarning(RuntimeWarning):
+    """An episode ended early: SUMO failed and was restarted (``on_sim_error="restart"``), or the traffic gridlocked."""

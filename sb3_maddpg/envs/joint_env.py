@@ -18,8 +18,11 @@ class JointTrafficEnv(gym.Env):
 
     The observation is every agent's observation concatenated in agent order (a Box), the action
     one green-phase index per agent (MultiDiscrete), the reward the team sum; ``info`` holds the
-    per-agent rewards as ``info["agent_rewards"]`` (agent order) and the simulation time.
-    ``agent_layout`` tells which slice of the observation and how many phases belong to each agent.
+    per-agent rewards as ``info["agent_rewards"]`` (agent order), the simulation time
+    (``sim_time``), the episode's teleports so far (``teleports``) and, when the episode was cut off,
+    ``gridlock`` or ``sim_error`` (see :class:`TrafficSignalEnv`'s ``gridlock_cutoff`` and
+    ``on_sim_error``). ``agent_layout`` tells which slice of the observation and how many phases
+    belong to each agent.
 
     :param parallel_env: the per-intersection env to wrap
     """
@@ -45,9 +48,13 @@ class JointTrafficEnv(gym.Env):
         return obs, {"sim_time": self.parallel_env.sim_time}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
-        obs, agent_rewards, done = self.parallel_env.step_joint(action)
-        info = {"agent_rewards": agent_rewards, "sim_time": self.parallel_env.sim_time}
-        return obs, float(agent_rewards.sum()), False, done, info
+        obs, agent_rewards, done, step_info = self.parallel_env.step_joint(action)
+        return obs, float(agent_rewards.sum()), False, done, {"agent_rewards": agent_rewards, **step_info}
+
+    @property
+    def sim_errors(self) -> int:
+        """SUMO failures that ended an episode and were restarted (``on_sim_error="restart"``), over the env's lifetime."""
+        return self.parallel_env.sim_errors
 
     def close(self) -> None:
         self.parallel_env.close()

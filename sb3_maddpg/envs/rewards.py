@@ -15,6 +15,7 @@ Every reward is multiplied by ``reward_scale`` (the paper's r_c).
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -27,6 +28,11 @@ REWARDS = ("paper", "queue", "pressure", "diff-waiting-time")
 PAPER_DEFAULTS = {"a1": 1.0, "b1": 0.01, "a2": 0.5, "b2": 0.5}
 
 
+def _is_number(value: object) -> bool:
+    """A real number (numpy's too), but not a bool: ``True`` as a weight is a mistake, not 1."""
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
 def check_paper_weights(a1: float, b1: float, a2: float, b2: float) -> None:
     """Raise a ScenarioError naming the value at fault if the paper's reward weights are invalid.
 
@@ -36,7 +42,7 @@ def check_paper_weights(a1: float, b1: float, a2: float, b2: float) -> None:
     :param b2: weight of the other lanes
     """
     for name, value in (("a1", a1), ("b1", b1), ("a2", a2), ("b2", b2)):
-        if not (isinstance(value, (int, float)) and math.isfinite(value)) or value < 0:
+        if not (_is_number(value) and math.isfinite(value)) or value < 0:
             raise ScenarioError(f"reward weight {name}={value!r} is invalid: the paper's weights must be finite and >= 0")
     if a2 < b2:
         raise ScenarioError(f"reward weights a2={a2} < b2={b2}: priority lanes must weigh at least as much (a2 >= b2)")
@@ -96,9 +102,9 @@ class RewardFunction:
         unknown = set(weights or {}) - set(PAPER_DEFAULTS)
         if unknown:
             raise ScenarioError(
-                f"unknown reward weight(s) {', '.join(sorted(unknown))}: the paper reward takes a1, b1, a2, b2"
+                f"unknown reward weight(s) {', '.join(map(repr, sorted(unknown)))}: the paper reward takes a1, b1, a2, b2"
             )
-        if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):
+        if not (_is_number(scale) and math.isfinite(scale) and scale > 0):
             raise ScenarioError(f"reward_scale={scale!r} is invalid: it must be a finite number > 0")
         self.weights = {**PAPER_DEFAULTS, **(weights or {})}
         check_paper_weights(**self.weights)

@@ -13,6 +13,7 @@ import contextlib
 import io
 import itertools
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -34,6 +35,11 @@ SUMO_ERRORS: tuple[type[Exception], ...] = (
     traci.exceptions.TraCIException,
     traci.exceptions.FatalTraCIError,
 )
+# What a running simulation can raise when SUMO fails or dies: traci's socket also raises
+# BrokenPipeError / ConnectionResetError itself when a killed SUMO's socket is written to.
+SIMULATION_FAILURES: tuple[type[Exception], ...] = (*SUMO_ERRORS, ConnectionError)
+# Seconds a closing SUMO subprocess gets to write its output files and exit before it is killed.
+CLOSE_TIMEOUT_S = 60.0
 
 _active_libsumo: Simulation | None = None
 _labels = itertools.count()
@@ -148,8 +154,11 @@ class Simulation:
             cmd += ["--start", "--quit-on-end"]
         self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=self._stderr)
         try:
-            with contextlib.redirect_stdout(io.StringIO()):  # traci prints "Retrying in 1 seconds"
-                traci.init(port, label=self._label, proc=self._proc, doSwitch=False)
+            # SUMO opens its port a few tens of ms after its start: traci.init would sleep a whole
+            # second before its first retry. Poll briefly instead, just as patiently overall (60 s).
+            with contextlib.redirect_stdout(io.StringIO()):  # traci prints "Retrying in ... seconds"
+                connection = traci.connect(port, numRetries=1200, proc=self._proc, waitBetweenRetries=0.05, label=self._label)
+            connection.getVersion()  # SUMO answers once it has loaded the inputs, or fails on them here
         except SUMO_ERRORS as exc:
             try:
                 self._proc.wait(timeout=10)
@@ -160,7 +169,7 @@ class Simulation:
             self._proc = None
             self._stderr.close()
             raise SimulationError(f"SUMO could not start {self.name}: {text}") from None
-        self.api = traci.getConnection(self._label)
+        self.api = connection
 
     def error_text(self, exc: BaseException) -> str:
         """SUMO's own error lines (traci: from the subprocess's stderr), else the exception's text, as one line.
@@ -171,7 +180,13 @@ class Simulation:
         if self._stderr is not None and not self._stderr.closed:
             self._stderr.seek(0)
             captured = self._stderr.read().decode(errors="replace")
-        return _sumo_error_text(captured, exc)
+        text = _sumo_error_text(captured, exc)
+        status = self._proc.poll() if self._proc is not None else None
+        if status is not None and status < 0:  # e.g. killed by the OOM killer or a user: say so
+            text += f" (the SUMO process {self._proc.pid} was killed by signal {signal.Signals(-status).name})"
+        elif status:
+            text += f" (the SUMO process exited with status {status})"
+        return text
 
     @property
     def pid(self) -> int | None:
@@ -183,15 +198,22 @@ class Simulation:
         global _active_libsumo
         if not self.running:
             return
+        told_to_close = False
         with contextlib.suppress(*SUMO_ERRORS, OSError):
-            self.api.close()
+            if self.backend == "libsumo":
+                self.api.close()
+            else:  # traci's close would wait for the subprocess without a time limit: wait here instead
+                self.api.close(wait=False)
+            told_to_close = True
         self.api = None
         if self.backend == "libsumo":
             _active_libsumo = None
         elif self._proc is not None:
-            if self._proc.poll() is None:
+            try:  # a SUMO that got the close command writes its outputs and exits; any other is killed
+                self._proc.wait(timeout=CLOSE_TIMEOUT_S if told_to_close else 0)
+            except subprocess.TimeoutExpired:  # a hung SUMO must not hang the caller
                 self._proc.kill()
-            self._proc.wait(timeout=10)
+                self._proc.wait()
             self._proc = None
         if self._stderr is not None:
             self._stderr.close()

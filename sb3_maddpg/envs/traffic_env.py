@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import subprocess
+import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -13,12 +14,12 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from sb3_maddpg.envs.errors import ScenarioError, SimulationError
+from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWarning
 from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction, observation_space
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
 from sb3_maddpg.envs.signals import SignalLayout, yellow_state
-from sb3_maddpg.envs.sumo import SUMO_ERRORS, Simulation, libsumo_in_use
+from sb3_maddpg.envs.sumo import SIMULATION_FAILURES, Simulation, libsumo_in_use
 
 VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
 LANE_GETTERS = {
@@ -27,10 +28,15 @@ LANE_GETTERS = {
     WAITING_TIME: "getWaitingTime",
 }
 SIGNAL_CONTROL = ("agents", "program")
+ON_SIM_ERROR = ("raise", "restart")
+HALTING_SPEED_MPS = 0.1  # SUMO's threshold for a halting vehicle
 
 
 def _positive_int(name: str, value: Any, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float)) or value != int(value) or value < minimum:
+    whole = (isinstance(value, (int, np.integer)) and not isinstance(value, bool)) or (
+        isinstance(value, (float, np.floating)) and value.is_integer()  # False for inf and nan
+    )
+    if not whole or value < minimum:
         raise ScenarioError(f"{name}={value!r} is invalid: it must be a whole number of seconds >= {minimum}")
     return int(value)
 
@@ -79,11 +85,25 @@ class TrafficSignalEnv(ParallelEnv):
     :param render_mode: ``"human"`` runs sumo-gui (needs backend="traci")
     :param sumo_seed: SUMO's random seed for every episode; None draws one per episode from the
         env's generator (seeded by ``reset(seed=...)``, which also uses its seed for that episode)
-    :param time_to_teleport: SUMO's --time-to-teleport (s); -1 disables teleporting (RESCO's setting)
+    :param time_to_teleport: SUMO's --time-to-teleport (s): a vehicle that has not moved for that long
+        is teleported ahead (SUMO's remedy for gridlock); -1 disables teleporting (RESCO's setting).
+        ``info["teleports"]`` counts the episode's teleports so far.
+    :param gridlock_cutoff: end the episode early (truncated, ``info["gridlock"] = True``, a
+        :class:`SimulationWarning`) once vehicles are in the network but none has moved (speed above
+        0.1 m/s) for this many simulation seconds, checked at every decision; None never cuts off
     :param record_queues: record the mean queue over the controlled lanes every simulation second
         (``queue_history``), for evaluation
     :param sumo_args: further SUMO options, e.g. output files
+    :param on_sim_error: what a step does when SUMO fails or dies mid-episode: ``"raise"`` a
+        :class:`SimulationError` naming the scenario, simulation time and SUMO's message, or
+        ``"restart"``: close the failed simulation, warn (:class:`SimulationWarning`) and end the
+        episode (truncated) with the last good observation, zero rewards and ``info["sim_error"]``;
+        the next ``reset()`` starts a fresh SUMO and ``sim_errors`` counts the failures. A failure in
+        ``reset()`` always raises.
     :param name: what to call the scenario in messages
+
+    Every step's info holds ``sim_time``, ``teleports`` and, when the episode ended that way,
+    ``gridlock`` or ``sim_error``.
     """
 
     metadata = {"name": "sb3_maddpg_traffic_v0", "render_modes": ["human"], "is_parallelizable": True}
@@ -109,8 +129,10 @@ class TrafficSignalEnv(ParallelEnv):
         render_mode: str | None = None,
         sumo_seed: int | None = None,
         time_to_teleport: int = -1,
+        gridlock_cutoff: int | None = None,
         record_queues: bool = False,
         sumo_args: Sequence[str] = (),
+        on_sim_error: str = "raise",
         name: str | None = None,
     ) -> None:
         net, routes, cfg_begin, cfg_end = self._resolve_inputs(net_file, route_file, sumocfg)
@@ -126,6 +148,10 @@ class TrafficSignalEnv(ParallelEnv):
             raise ScenarioError(f"unknown signal_control {signal_control!r}: use one of {', '.join(SIGNAL_CONTROL)}")
         if render_mode not in (None, "human"):
             raise ScenarioError(f"unsupported render_mode {render_mode!r}: use None or 'human' (sumo-gui)")
+        if on_sim_error not in ON_SIM_ERROR:
+            raise ScenarioError(f"unknown on_sim_error {on_sim_error!r}: use one of {', '.join(map(repr, ON_SIM_ERROR))}")
+        time_to_teleport = _positive_int("time_to_teleport", time_to_teleport, -1)
+        self.gridlock_cutoff = None if gridlock_cutoff is None else _positive_int("gridlock_cutoff", gridlock_cutoff, 1)
         check_sumo_files(net, routes, self.begin, self.end)
         self.route_files = routes
         self.observation_kind = observation
@@ -134,13 +160,15 @@ class TrafficSignalEnv(ParallelEnv):
         self.render_mode = render_mode
         self.sumo_seed = sumo_seed
         self.record_queues = record_queues
+        self.on_sim_error = on_sim_error
+        self.sim_errors = 0  # simulations that failed mid-episode and were restarted, over the env's lifetime
         inputs = ["-c", str(sumocfg)] if sumocfg else ["-n", str(net)]
         if routes and not sumocfg:
             inputs += ["-r", ",".join(str(r) for r in routes)]
         self._base_args = [
             *inputs,
             *("--begin", str(self.begin), "--end", str(self.end)),
-            *("--time-to-teleport", str(int(time_to_teleport)), "--no-step-log", "true", "--no-warnings", "true"),
+            *("--time-to-teleport", str(time_to_teleport), "--no-step-log", "true", "--no-warnings", "true"),
             *map(str, sumo_args),
         ]
         self.signals = _read_signals(tuple(self._base_args), backend, self.name)
@@ -168,7 +196,10 @@ class TrafficSignalEnv(ParallelEnv):
         self.queue_history: list[float] = []
         self.episode_seed: int | None = None
         self.last_readings: LaneReadings | None = None
-        self._last_time: float | None = None  # simulation time of the last decision, for error messages
+        self._last_time: float | None = None  # simulation time of the last good state (None: not started)
+        self._last_obs: np.ndarray | None = None  # what a restarted step returns
+        self._teleports = 0
+        self._still_since: float | None = None  # when the vehicles were first seen all halting (gridlock)
         self._reset_signal_state()
 
     def _reset_signal_state(self) -> None:
@@ -222,13 +253,13 @@ class TrafficSignalEnv(ParallelEnv):
         if missing:
             raise ValueError(f"actions are missing for agent(s) {', '.join(sorted(missing))}")
         agents = self.agents
-        obs, rewards, done = self.step_joint(np.array([actions[a] for a in self.possible_agents]))
+        obs, rewards, done, info = self.step_joint(np.array([actions[a] for a in self.possible_agents]))
         return (
             self._split(obs),
             {a: float(r) for a, r in zip(agents, rewards)},
             {a: False for a in agents},
             {a: done for a in agents},
-            {a: {} for a in agents},
+            {a: dict(info) for a in agents},
         )
 
     def _split(self, joint_obs: np.ndarray) -> dict[str, np.ndarray]:
@@ -265,17 +296,22 @@ class TrafficSignalEnv(ParallelEnv):
             else:
                 self._read_program_phases()
             readings = self._read_lanes()
-        except SUMO_ERRORS as exc:
+            self._last_time = self.sim_time
+        except SIMULATION_FAILURES as exc:
             raise self._failure(exc) from None
         self.reward_fn.reset(readings)
         self.queue_history = []
+        self._teleports, self._still_since = 0, None
         self.agents = list(self.possible_agents)
-        return self._observe(readings)
+        self._last_obs = self._observe(readings, self._last_time)
+        return self._last_obs
 
-    def step_joint(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+    def step_joint(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, dict[str, Any]]:
         """Apply one green-phase index per agent (agent order) and simulate ``delta_time`` seconds.
 
-        Returns the joint observation, the agents' rewards and whether the episode has ended.
+        Returns the joint observation, the agents' rewards, whether the episode has ended (time limit,
+        gridlock cut-off or, with ``on_sim_error="restart"``, a SUMO failure: all truncations) and the
+        step's info (``sim_time``, ``teleports``, and ``gridlock`` or ``sim_error`` when they ended it).
 
         :param actions: one green-phase index per agent
         """
@@ -284,20 +320,37 @@ class TrafficSignalEnv(ParallelEnv):
             state = "the episode is over" if started else "no episode is running"
             raise SimulationError(f"{self.name}: {state}; call reset()")
         chosen = self._check_actions(actions)
+        start = self._last_time  # the time of the last good state, kept for messages and restarts
         try:
-            now = self._last_time = self.sim_time
             if self.signal_control == "agents":
-                self._apply(chosen, now)
-            self._advance(now, min(now + self.delta_time, self.end))
+                self._apply(chosen, start)
+            self._advance(start, min(start + self.delta_time, self.end))
             readings = self._read_lanes()
-        except SUMO_ERRORS as exc:
-            raise self._failure(exc) from None
+            now = self.sim_time
+            # SUMO's running total: exact although one simulationStep may cover several seconds.
+            self._teleports = int(self._api.simulation.getParameter("", "stats.teleports.total"))
+            gridlock = self.gridlock_cutoff is not None and self._gridlocked(readings, now)
+        except SIMULATION_FAILURES as exc:
+            error = self._failure(exc)
+            if self.on_sim_error == "raise":
+                raise error from None
+            return self._restarted(error)
         rewards = self.reward_fn(readings)
-        obs = self._observe(readings)
-        done = self.sim_time >= self.end
+        obs = self._last_obs = self._observe(readings, now)
+        self._last_time = now
+        info: dict[str, Any] = {"sim_time": now, "teleports": self._teleports}
+        if gridlock:
+            info["gridlock"] = True
+            warnings.warn(
+                f"{self.name}: gridlock at t={now:g} s: no vehicle has moved for {now - self._still_since:g} s "
+                f"(gridlock_cutoff={self.gridlock_cutoff}); the episode is cut off (truncated)",
+                SimulationWarning,
+                stacklevel=3,  # the caller of env.step
+            )
+        done = gridlock or now >= self.end
         if done:
             self.agents = []
-        return obs, rewards, done
+        return obs, rewards, done, info
 
     def render(self) -> None:
         """sumo-gui renders by itself when ``render_mode="human"``."""
@@ -314,6 +367,34 @@ class TrafficSignalEnv(ParallelEnv):
 
     # -- internals --------------------------------------------------------------------------------
 
+    def _restarted(self, error: SimulationError) -> tuple[np.ndarray, np.ndarray, bool, dict[str, Any]]:
+        """End the episode after a SUMO failure (the simulation is closed): the next reset() starts a new one."""
+        self.sim_errors += 1
+        self.agents = []
+        message = f"{error} [episode truncated; the next reset() starts a new SUMO]"
+        warnings.warn(message, SimulationWarning, stacklevel=4)  # point at the caller of env.step
+        info = {"sim_time": self._last_time, "teleports": self._teleports, "sim_error": str(error)}
+        return self._last_obs.copy(), np.zeros(len(self.signals)), True, info
+
+    def _gridlocked(self, readings: LaneReadings, now: float) -> bool:
+        """Whether vehicles are in the network but none has moved for ``gridlock_cutoff`` seconds.
+
+        The lanes just read usually show a moving vehicle, which settles it without a query; else the
+        vehicles are asked for their speed until one is found moving.
+        """
+        api = self._api
+        if np.any(readings.vehicles > readings.halting):
+            still = False
+        else:
+            vehicles = api.vehicle.getIDList()
+            still = bool(vehicles) and not any(api.vehicle.getSpeed(v) > HALTING_SPEED_MPS for v in vehicles)
+        if not still:
+            self._still_since = None
+            return False
+        if self._still_since is None:
+            self._still_since = now
+        return now - self._still_since >= self.gridlock_cutoff
+
     def _failure(self, exc: BaseException) -> SimulationError:
         """Close the simulation and describe the failure: scenario, simulation time, SUMO's message."""
         when = "start-up" if self._last_time is None else f"t={self._last_time:g} s"
@@ -328,7 +409,7 @@ class TrafficSignalEnv(ParallelEnv):
         chosen = np.asarray(actions).reshape(-1)
         if chosen.shape[0] != len(self.signals):
             raise ValueError(f"expected {len(self.signals)} actions (one per traffic light), got {chosen.shape[0]}")
-        if chosen.dtype.kind not in "iu" and not np.all(np.mod(chosen, 1) == 0):
+        if chosen.dtype.kind not in "iuf" or (chosen.dtype.kind == "f" and not np.all(np.mod(chosen, 1) == 0)):
             raise ValueError(f"actions must be whole green-phase indices, got {chosen}")
         chosen = chosen.astype(np.int64)
         bad = np.flatnonzero((chosen < 0) | (chosen >= self._n_phases))
@@ -409,8 +490,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.last_readings = LaneReadings(vehicles, halting, waiting, first_wait)
         return self.last_readings
 
-    def _observe(self, readings: LaneReadings) -> np.ndarray:
-        now = self.sim_time
+    def _observe(self, readings: LaneReadings, now: float) -> np.ndarray:
         can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
         return self.observe(readings, self._phase, can_switch)
 

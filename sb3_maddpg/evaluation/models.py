@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import zipfile
+import zlib
 from pathlib import Path
 from typing import Any
 
@@ -28,8 +29,7 @@ def load_model(path: str | Path, env: Any) -> Any:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"controller {str(path)!r} is neither fixed, max-pressure, random nor an existing model file")
-    if not zipfile.is_zipfile(path):
-        raise ValueError(f"model file {path} is not a saved model (not a zip archive): is it corrupt or truncated?")
+    check_model_file(path)
     run = load_run_config(path)
     if run is None and not _is_maddpg(path):
         raise ValueError(
@@ -37,6 +37,28 @@ def load_model(path: str | Path, env: Any) -> Any:
             "keep the config.yml that `sb3-maddpg train` wrote next to it"
         )
     return algo_spec(run["algo"] if run else "maddpg").predictor(path, env)
+
+
+def check_model_file(path: Path) -> None:
+    """Raise a ValueError naming ``path`` unless it is a whole SB3 model archive (every entry's checksum verified).
+
+    SB3 would otherwise fail on a damaged file with an unzip or unpickling traceback. A truncated
+    model can still look like a zip archive: the inner archive of a saved tensor file, found in place
+    of the lost directory.
+
+    :param path: a saved model's .zip
+    """
+    if not zipfile.is_zipfile(path):
+        raise ValueError(f"model file {path} is not a saved model (not a zip archive): is it corrupt or truncated?")
+    try:
+        with zipfile.ZipFile(path) as archive:
+            names, bad = archive.namelist(), archive.testzip()
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError) as exc:
+        problem: str | None = f"{type(exc).__name__}: {exc}"
+    else:
+        problem = "no 'data' entry" if "data" not in names else None if bad is None else f"entry {bad} fails its checksum"
+    if problem is not None:
+        raise ValueError(f"model file {path} is corrupt or truncated ({problem}): save or copy the model again")
 
 
 def _is_maddpg(path: Path) -> bool:

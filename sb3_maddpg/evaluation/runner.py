@@ -12,6 +12,7 @@ from sb3_maddpg.controllers import CONTROLLERS, RandomController
 from sb3_maddpg.envs.joint_env import make_env
 from sb3_maddpg.envs.scenarios import planned_vehicles
 from sb3_maddpg.evaluation.metrics import episode_metrics, read_teleports, read_tripinfo
+from sb3_maddpg.evaluation.pretrained import is_pretrained, load_pretrained, pretrained_env_kwargs
 
 
 class Predictor(Protocol):
@@ -34,9 +35,11 @@ def _signal_control(controller: str | Predictor) -> str:
     return getattr(controller, "signal_control", "agents")
 
 
-def _build_controller(controller: str | Predictor, env: Any, seed: int) -> Predictor:
+def _build_controller(controller: str | Predictor, env: Any, seed: int, scenario: str | None) -> Predictor:
     if not isinstance(controller, str):
         return controller
+    if is_pretrained(controller):
+        return load_pretrained(controller, scenario, seed, env)
     if controller == "random":
         return RandomController(env, seed=seed)
     if controller in CONTROLLERS:
@@ -67,14 +70,18 @@ def evaluate(
 ) -> dict[str, Any]:
     """Play one episode and return its metrics (see :mod:`sb3_maddpg.evaluation.metrics`).
 
-    :param controller: ``"fixed"``, ``"max-pressure"``, ``"random"``, a saved model's path, or any
-        object with SB3's ``predict`` (its ``signal_control`` attribute, if any, is honoured)
+    :param controller: ``"fixed"``, ``"max-pressure"``, ``"random"``, a saved model's path,
+        ``"pretrained:maddpg"`` (the policy shipped for the scenario, see
+        :mod:`sb3_maddpg.evaluation.pretrained`), or any object with SB3's ``predict`` (its
+        ``signal_control`` attribute, if any, is honoured)
     :param scenario: a catalogue scenario, or None with ``net_file``/``route_file`` in env_kwargs
     :param seed: the episode's seed (SUMO's seed, and the random controller's)
     :param env_kwargs: further arguments of :func:`sb3_maddpg.make_env` (preset, begin, end, ...)
     """
     kwargs = dict(env_kwargs or {})
-    if isinstance(controller, str) and controller not in CONTROLLERS:
+    if is_pretrained(controller):
+        kwargs = {**pretrained_env_kwargs(controller, scenario), **kwargs}  # the settings it was trained under
+    elif isinstance(controller, str) and controller not in CONTROLLERS:
         from sb3_maddpg.evaluation.models import model_env_kwargs
 
         kwargs = {**model_env_kwargs(controller), **kwargs}  # evaluate under the settings it was trained with
@@ -84,9 +91,10 @@ def evaluate(
         outputs += ["--statistic-output", str(stats)]
         kwargs["sumo_args"] = [*kwargs.get("sumo_args", ()), *outputs]
         kwargs.setdefault("signal_control", _signal_control(controller))
+        kwargs["on_sim_error"] = "raise"  # a restarted episode would be scored as if it were whole
         env = make_env(scenario, record_queues=True, **kwargs)
         try:
-            policy = _build_controller(controller, env, seed)
+            policy = _build_controller(controller, env, seed, scenario)
             obs, _ = env.reset(seed=seed)
             done = False
             while not done:

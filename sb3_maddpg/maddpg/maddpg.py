@@ -25,6 +25,7 @@ from sb3_maddpg.maddpg.policies import MADDPGPolicy, MlpPolicy, straight_through
 
 SelfMADDPG = TypeVar("SelfMADDPG", bound="MADDPG")
 
+CRITIC_LOSSES = {"mse": F.mse_loss, "huber": F.smooth_l1_loss}
 # Penalty on the squared actor logits, as openai/maddpg and EPyMARL: keeps the softmax from saturating
 LOGIT_REGULARIZATION = 1e-3
 
@@ -67,6 +68,8 @@ class MADDPG(OffPolicyAlgorithm):
     :param reward_scale: r_c, the factor applied to rewards in the critic targets
     :param shared_reward: train every agent on the team reward instead of ``info["agent_rewards"]``
     :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
+    :param critic_loss: ``"mse"`` (the paper's squared TD error) or ``"huber"`` (smooth L1, as SB3's
+        DQN): bounds the pull of the huge TD errors of a congested network on the critics
     :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
     :param replay_buffer_kwargs: keyword arguments of the replay buffer
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``,
@@ -100,6 +103,7 @@ class MADDPG(OffPolicyAlgorithm):
         reward_scale: float = 1.0,
         shared_reward: bool = False,
         max_grad_norm: float | None = 1.0,
+        critic_loss: str = "mse",
         replay_buffer_class: type[MultiAgentReplayBuffer] | None = None,
         replay_buffer_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
@@ -114,6 +118,8 @@ class MADDPG(OffPolicyAlgorithm):
             policy, env = "MlpPolicy", policy
         if env is None and _init_setup_model:
             raise ValueError("MADDPG needs an environment: MADDPG(env) or MADDPG('MlpPolicy', env)")
+        if critic_loss not in CRITIC_LOSSES:
+            raise ValueError(f"critic_loss must be one of {', '.join(map(repr, CRITIC_LOSSES))}, got {critic_loss!r}")
         if not isinstance(n_sub_policies, int) or n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be an integer >= 1, got {n_sub_policies!r}")
         super().__init__(
@@ -144,6 +150,7 @@ class MADDPG(OffPolicyAlgorithm):
         self.reward_scale = reward_scale
         self.shared_reward = shared_reward
         self.max_grad_norm = max_grad_norm
+        self.critic_loss = critic_loss
         self.agent_layout: AgentLayout | None = self._check_env(self.env) if self.env is not None else None
         # The sub-policy every agent runs in every env's current episode, [n_envs, n_agents]
         self._sub_policies: np.ndarray | None = None
@@ -261,7 +268,8 @@ class MADDPG(OffPolicyAlgorithm):
             next_q = self.critic_target(data.next_observations, self.critic.one_hot(next_actions))
             target_q = self.reward_scale * data.rewards.T + self.gamma * (1 - data.dones.T) * next_q
         joint_actions = self.critic.one_hot(data.actions)
-        per_agent = F.mse_loss(self.critic(data.observations, joint_actions), target_q, reduction="none").mean(dim=1)
+        per_agent = CRITIC_LOSSES[self.critic_loss](self.critic(data.observations, joint_actions), target_q, reduction="none")
+        per_agent = per_agent.mean(dim=1)
         # separate critics: the sum gives each its own loss; a shared critic averages over agents
         critic_loss = per_agent.mean() if self.critic.shared else per_agent.sum()
         self._step(self.critic, critic_loss)

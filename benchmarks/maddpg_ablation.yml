@@ -1,0 +1,28 @@
+# The MADDPG ablation of the README ("Tuning MADDPG"): each entry changes one thing from Table 1.
+# 30 episodes of cologne8 (10800 decisions, 10 s steps), random actions for the first episode:
+#   sb3-maddpg train --scenario cologne8 --seed S -c benchmarks/maddpg_ablation.yml --config-key KEY --out runs/ablation/KEY-S
+#   sb3-maddpg evaluate --scenario cologne8 --controller runs/ablation/KEY-S/model.zip --seed S
+
+default:  # Table 1 (the class defaults)
+  n_timesteps: 10800
+  policy: MlpPolicy
+  learning_starts: 360
+
+table1: {}
+
+lr-decay:  # the package default (configs/maddpg.yml)
+  learning_rate: lin_1e-3
+
+gamma-0.99:
+  gamma: 0.99
+
+shared-critic:
+  policy_kwargs: "dict(share_critic=True)"
+
+lr-decay-huber:  # lr-decay, and the critics fit the TD error with SB3 DQN's Huber loss
+  learning_rate: lin_1e-3
+  critic_loss: huber
+
+lr-decay-ensemble:  # lr-decay, and the paper's policy ensembles with K = 2 sub-policies per agent (eq. 7)
+  learning_rate: lin_1e-3
+  n_sub_policies: 2

@@ -1,0 +1,13 @@
+scenario: paper-standin
+seeds:
+- 0
+- 1
+- 2
+env_kwargs:
+  delta_time: 10
+command: sb3-maddpg train --scenario paper-standin --seed S --out DIR  (S in 0, 1,
+  2)
+delay_mean:
+  0: 69.6762754491018
+  1: 110.2222874251497
+  2: 86.14164071856288

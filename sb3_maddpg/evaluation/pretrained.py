@@ -1,0 +1,118 @@
+"""The pretrained MADDPG policies shipped with the package: ``--controller pretrained:maddpg``.
+
+``pretrained/<scenario>/`` (installed as ``sb3_maddpg/pretrained``) holds, for each training seed S,
+``maddpg_seed<S>.pt`` (the actors only, :class:`~sb3_maddpg.maddpg.actors.MADDPGActors`) and one
+``maddpg.yml`` with the env settings they were trained under and the command that trained them.
+Evaluating with seed S plays the actors trained with seed S, as ``sb3-maddpg compare`` pairs them;
+a seed that was not shipped plays the first shipped one.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from sb3_maddpg.common.utils import data_dir, write_text_atomic
+from sb3_maddpg.envs.errors import ScenarioError
+
+PREFIX = "pretrained:"
+ALGOS = ("maddpg",)
+
+
+def pretrained_dir() -> Path:
+    """The folder of the shipped policies."""
+    return data_dir("pretrained", "pretrained")
+
+
+def is_pretrained(controller: Any) -> bool:
+    """Whether a controller name asks for a shipped policy (``pretrained:<algo>``).
+
+    :param controller: a controller name or object
+    """
+    return isinstance(controller, str) and controller.startswith(PREFIX)
+
+
+def available() -> dict[str, list[int]]:
+    """Scenario -> the training seeds of its shipped MADDPG actors."""
+    found: dict[str, list[int]] = {}
+    for path in sorted(pretrained_dir().glob("*/maddpg_seed*.pt")):
+        match = re.fullmatch(r"maddpg_seed(\d+)\.pt", path.name)
+        if match:
+            found.setdefault(path.parent.name, []).append(int(match.group(1)))
+    return {scenario: sorted(seeds) for scenario, seeds in found.items()}
+
+
+def _manifest(controller: str, scenario: str | None) -> tuple[Path, dict[str, Any]]:
+    algo = controller.removeprefix(PREFIX)
+    if algo not in ALGOS:
+        raise ScenarioError(f"unknown pretrained controller {controller!r}: use one of {', '.join(PREFIX + a for a in ALGOS)}")
+    shipped = available()
+    if scenario not in shipped:
+        names = ", ".join(shipped) or "none"
+        raise ScenarioError(
+            f"no pretrained {algo} policy for scenario {scenario!r} (shipped: {names}): train one with "
+            f"`sb3-maddpg train --scenario {scenario or 'NAME'} --out DIR` and evaluate DIR/model.zip"
+        )
+    folder = pretrained_dir() / scenario
+    manifest = yaml.safe_load((folder / f"{algo}.yml").read_text())
+    return folder, manifest
+
+
+def pretrained_env_kwargs(controller: str, scenario: str | None) -> dict[str, Any]:
+    """The env settings a shipped policy was trained under.
+
+    :param controller: ``pretrained:<algo>``
+    :param scenario: the catalogue scenario
+    """
+    return dict(_manifest(controller, scenario)[1].get("env_kwargs", {}))
+
+
+def load_pretrained(controller: str, scenario: str | None, seed: int, env: Any) -> Any:
+    """The shipped actors for a scenario, as a predictor of its joint env.
+
+    :param controller: ``pretrained:<algo>``
+    :param scenario: the catalogue scenario
+    :param seed: the evaluation seed: the actors trained with it if shipped, else the first shipped
+    :param env: the joint env they will control
+    """
+    from sb3_maddpg.maddpg.actors import MADDPGActors
+
+    _manifest(controller, scenario)
+    seeds = available()[scenario]  # type: ignore[index]
+    trained_with = seed if seed in seeds else seeds[0]
+    actors = MADDPGActors.load(pretrained_dir() / scenario / f"maddpg_seed{trained_with}.pt")  # type: ignore[operator]
+    actors.check_env(env)
+    return actors
+
+
+def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path | None = None, **manifest: Any) -> Path:
+    """Write the actors of trained MADDPG models (one per training seed) as a scenario's shipped policies.
+
+    :param models: training seed -> the MADDPG model's .zip (with the config.yml ``train`` wrote beside it)
+    :param scenario: the catalogue scenario they were trained on
+    :param dest: the root folder (default: the package's ``pretrained/``)
+    :param manifest: further entries of ``maddpg.yml`` (the training command, the measured results)
+    """
+    from sb3_maddpg.maddpg import MADDPG
+    from sb3_maddpg.maddpg.actors import MADDPGActors
+    from sb3_maddpg.training import load_run_config
+
+    folder = Path(dest or pretrained_dir()) / scenario
+    folder.mkdir(parents=True, exist_ok=True)
+    env_kwargs: dict[str, Any] | None = None
+    for seed, path in sorted(models.items()):
+        run = load_run_config(path) or {}
+        kwargs = dict(run.get("hyperparams", {}).get("env_kwargs", {}))
+        if env_kwargs is not None and kwargs != env_kwargs:
+            raise ValueError(f"{path} was trained under env settings {kwargs}, the other seeds under {env_kwargs}")
+        env_kwargs = kwargs
+        model = MADDPG.load(path, device="cpu")
+        MADDPGActors.from_model(model, {"scenario": scenario, "seed": seed, "env_kwargs": kwargs}).save(
+            folder / f"maddpg_seed{seed}.pt"
+        )
+    info = {"scenario": scenario, "seeds": sorted(models), "env_kwargs": env_kwargs or {}, **manifest}
+    write_text_atomic(folder / "maddpg.yml", yaml.safe_dump(info, sort_keys=False))
+    return folder

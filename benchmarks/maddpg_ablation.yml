@@ -26,3 +26,8 @@ lr-decay-huber:  # lr-decay, and the critics fit the TD error with SB3 DQN's Hub
 lr-decay-ensemble:  # lr-decay, and the paper's policy ensembles with K = 2 sub-policies per agent (eq. 7)
   learning_rate: lin_1e-3
   n_sub_policies: 2
+
+lr-decay-max-green:  # lr-decay, and no green lasts over 60 s (the env's max_green; grid4x4 README note)
+  learning_rate: lin_1e-3
+  env_kwargs:
+    max_green: 60

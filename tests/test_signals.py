@@ -13,6 +13,7 @@ import libsumo
 import numpy as np
 import pytest
 
+from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.envs.signals import VEHICLE_SPACE_M, is_green, yellow_state
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
@@ -126,6 +127,22 @@ def test_min_green_zero_switches_at_the_first_decision(open_env, tmp_path: Path)
         env.step(np.full(4, 1 if t < 4 else 0))  # back to 0 from t=4: allowed as soon as the yellow ended
     env.close()
     assert _states(out) == _expected([(0, 4, Y01), (4, 8, Y10), (8, 10, G0)])
+
+
+def test_max_green_forces_the_next_green(open_env, tmp_path: Path) -> None:
+    args, out = _state_recorder(tmp_path)
+    env = open_env("tiny", max_green=6, sumo_args=args)  # paper preset: 1 s decisions, 4 s yellow, 5 s min green
+    env.reset(seed=0)
+    for _ in range(14):
+        env.step(np.zeros(4, dtype=int))  # always ask for green 0
+    env.close()
+    # green 0 is held for 6 s, then the next green is forced; green 1 keeps its minimum green
+    assert _states(out) == _expected([(0, 6, G0), (6, 10, Y01), (10, 14, G1)])
+
+
+def test_max_green_below_min_green_is_refused(open_env) -> None:
+    with pytest.raises(ScenarioError, match="max_green=4 is invalid: it must be a whole number of seconds >= 5"):
+        open_env("tiny", max_green=4)
 
 
 def test_lanes_observation_flags_when_a_switch_is_allowed(open_env) -> None:

@@ -74,6 +74,9 @@ class TrafficSignalEnv(ParallelEnv):
     :param delta_time: seconds between decisions
     :param yellow_time: seconds of yellow when the green phase changes
     :param min_green: seconds a green phase lasts at least before it may change
+    :param max_green: seconds a green phase lasts at most: an agent that asks to keep a green that
+        long gets its next green phase instead (a safety rule of real controllers; it keeps a
+        light from starving its other approaches into a deadlock); None: no limit
     :param observation: ``"lanes"`` (per-lane state) or ``"paper"`` (the paper's two-value state)
     :param reward: ``"paper"``, ``"queue"``, ``"pressure"`` or ``"diff-waiting-time"``
     :param reward_weights: the paper reward's a1, b1, a2, b2
@@ -119,6 +122,7 @@ class TrafficSignalEnv(ParallelEnv):
         delta_time: int = 5,
         yellow_time: int = 3,
         min_green: int = 5,
+        max_green: int | None = None,
         observation: str = "lanes",
         reward: str = "paper",
         reward_weights: Mapping[str, float] | None = None,
@@ -142,6 +146,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.delta_time = _positive_int("delta_time", delta_time, 1)
         self.yellow_time = _positive_int("yellow_time", yellow_time, 0)
         self.min_green = _positive_int("min_green", min_green, 0)
+        self.max_green = None if max_green is None else _positive_int("max_green", max_green, max(self.min_green, 1))
         if observation not in OBSERVATIONS:
             raise ScenarioError(f"unknown observation {observation!r}: use one of {', '.join(OBSERVATIONS)}")
         if signal_control not in SIGNAL_CONTROL:
@@ -424,6 +429,9 @@ class TrafficSignalEnv(ParallelEnv):
     def _apply(self, chosen: np.ndarray, now: float) -> None:
         api = self._api
         can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
+        if self.max_green is not None:
+            held = can_switch & (chosen == self._phase) & (now - self._green_since >= self.max_green)
+            chosen = np.where(held, (self._phase + 1) % self._n_phases, chosen)
         for i in np.flatnonzero(can_switch & (chosen != self._phase)):
             s = self.signals[i]
             if self.yellow_time > 0:

@@ -68,6 +68,9 @@ def verdict(scenario: str, rows: dict[str, dict]) -> str:
 def export(out: Path, scenario: str, seeds: list[int]) -> Path:
     """Ship the compare's MADDPG actors, with the delay each seed measured in the compare."""
     models = {s: out / "models" / "maddpg" / f"seed{s}" / "model.zip" for s in seeds}
+    missing = [s for s in seeds if not (out / "evals" / "maddpg" / f"seed{s}.json").is_file() or not models[s].is_file()]
+    if missing:
+        raise SystemExit(f"cannot export {scenario}: MADDPG seed(s) {missing} have no model or evaluation (diverged?)")
     delays = {s: json.loads((out / "evals" / "maddpg" / f"seed{s}.json").read_text())["delay_mean"] for s in seeds}
     return export_pretrained(
         models,

@@ -5,7 +5,7 @@
 
 default:
   # Table 1, except the learning rate: 1e-3 decayed linearly to 0 over the run (cologne8, 3 seeds:
-  # 22.68 +- 2.74 s/veh against Table 1's 27.73 +- 9.36; README "Tuning MADDPG")
+  # 22.68 +- 2.69 s/veh against Table 1's 27.73 +- 9.36; README "Tuning MADDPG")
   n_timesteps: 36000
   policy: MlpPolicy
   learning_rate: lin_1e-3

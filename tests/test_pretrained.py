@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib.metadata
+
 import numpy as np
 import pytest
 import yaml
@@ -69,6 +71,14 @@ def test_exported_tiny_policy_plays_as_pretrained(tmp_path, monkeypatch, no_sumo
     )
 
 
+def test_damaged_manifest_is_a_clear_error(tmp_path, monkeypatch):
+    (tmp_path / "tiny").mkdir()
+    (tmp_path / "tiny" / "maddpg.yml").write_text("seeds: [0\n")
+    monkeypatch.setattr(pretrained_module, "pretrained_dir", lambda: tmp_path)
+    with pytest.raises(ScenarioError, match=r"cannot read the pretrained policy's .*maddpg\.yml \((Scanner|Parser)Error\)"):
+        pretrained_module.available()
+
+
 def test_unknown_pretrained_controllers(no_sumo_left):
     with pytest.raises(ScenarioError, match=r"no pretrained maddpg policy for scenario 'tiny'.*sb3-maddpg train"):
         evaluate("pretrained:maddpg", "tiny")
@@ -80,6 +90,9 @@ def test_unknown_pretrained_controllers(no_sumo_left):
 def test_shipped_policies_reproduce_their_recorded_results(scenario, no_sumo_left):
     """The shipped actors give, seed by seed, the delays recorded when they were exported."""
     manifest = yaml.safe_load((pretrained_module.pretrained_dir() / scenario / "maddpg.yml").read_text())
+    recorded_with = manifest["versions"]["libsumo"]
+    if importlib.metadata.version("libsumo") != recorded_with:
+        pytest.skip(f"the delays were recorded with SUMO {recorded_with}; another SUMO simulates other traffic")
     for seed, recorded in manifest["delay_mean"].items():
         result = evaluate("pretrained:maddpg", scenario, seed=int(seed))
         assert result["delay_mean"] == pytest.approx(recorded, abs=1e-6)

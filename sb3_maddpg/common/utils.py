@@ -35,10 +35,14 @@ def _json_safe(value: Any) -> Any:
     return value
 
 
-def _umask() -> int:
+def _read_umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+# Read once, at import: setting the umask to read it is not thread-safe (other threads' files).
+UMASK = _read_umask()
 
 
 def write_atomic(path: str | Path, write: Callable[[Path], Any]) -> Path:
@@ -58,7 +62,7 @@ def write_atomic(path: str | Path, write: Callable[[Path], Any]) -> Path:
     tmp = Path(name)
     try:
         write(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp's 0600 would make results unreadable to others
+        os.chmod(tmp, 0o666 & ~UMASK)  # mkstemp's 0600 would make results unreadable to others
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)

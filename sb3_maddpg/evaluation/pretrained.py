@@ -9,7 +9,6 @@ a seed that was not shipped plays the first shipped one.
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any
 
@@ -36,13 +35,23 @@ def is_pretrained(controller: Any) -> bool:
 
 
 def available() -> dict[str, list[int]]:
-    """Scenario -> the training seeds of its shipped MADDPG actors."""
+    """Scenario -> the training seeds of its shipped MADDPG actors (as its ``maddpg.yml`` lists them)."""
     found: dict[str, list[int]] = {}
-    for path in sorted(pretrained_dir().glob("*/maddpg_seed*.pt")):
-        match = re.fullmatch(r"maddpg_seed(\d+)\.pt", path.name)
-        if match:
-            found.setdefault(path.parent.name, []).append(int(match.group(1)))
-    return {scenario: sorted(seeds) for scenario, seeds in found.items()}
+    for manifest in sorted(pretrained_dir().glob("*/maddpg.yml")):
+        seeds = _read_manifest(manifest).get("seeds", [])
+        found[manifest.parent.name] = sorted(int(s) for s in seeds)
+    return {scenario: seeds for scenario, seeds in found.items() if seeds}
+
+
+def _read_manifest(path: Path) -> dict[str, Any]:
+    try:
+        manifest = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        problem = type(exc).__name__
+        raise ScenarioError(f"cannot read the pretrained policy's {path} ({problem}): reinstall sb3-maddpg") from None
+    if not isinstance(manifest, dict):
+        raise ScenarioError(f"{path} is not a pretrained policy's manifest: reinstall sb3-maddpg")
+    return manifest
 
 
 def _manifest(controller: str, scenario: str | None) -> tuple[Path, dict[str, Any]]:
@@ -57,8 +66,7 @@ def _manifest(controller: str, scenario: str | None) -> tuple[Path, dict[str, An
             f"`sb3-maddpg train --scenario {scenario or 'NAME'} --out DIR` and evaluate DIR/model.zip"
         )
     folder = pretrained_dir() / scenario
-    manifest = yaml.safe_load((folder / f"{algo}.yml").read_text())
-    return folder, manifest
+    return folder, _read_manifest(folder / f"{algo}.yml")
 
 
 def pretrained_env_kwargs(controller: str, scenario: str | None) -> dict[str, Any]:
@@ -98,10 +106,12 @@ def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path |
     """
     from sb3_maddpg.maddpg import MADDPG
     from sb3_maddpg.maddpg.actors import MADDPGActors
-    from sb3_maddpg.training import load_run_config
+    from sb3_maddpg.training import load_run_config, versions
 
     folder = Path(dest or pretrained_dir()) / scenario
     folder.mkdir(parents=True, exist_ok=True)
+    for stale in folder.glob("maddpg_seed*.pt"):  # a seed not exported again must not be played
+        stale.unlink()
     env_kwargs: dict[str, Any] | None = None
     for seed, path in sorted(models.items()):
         run = load_run_config(path) or {}
@@ -113,6 +123,6 @@ def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path |
         MADDPGActors.from_model(model, {"scenario": scenario, "seed": seed, "env_kwargs": kwargs}).save(
             folder / f"maddpg_seed{seed}.pt"
         )
-    info = {"scenario": scenario, "seeds": sorted(models), "env_kwargs": env_kwargs or {}, **manifest}
+    info = {"scenario": scenario, "seeds": sorted(models), "env_kwargs": env_kwargs or {}, **manifest, "versions": versions()}
     write_text_atomic(folder / "maddpg.yml", yaml.safe_dump(info, sort_keys=False))
     return folder

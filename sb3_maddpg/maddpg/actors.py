@@ -101,10 +101,13 @@ class MADDPGActors:
             raise ValueError(f"{path} is not a readable actors file ({type(exc).__name__}): export it again") from exc
         if not isinstance(state, dict) or state.get("format") != FORMAT:
             raise ValueError(f"{path} is not an actors file written by MADDPGActors.save (format {FORMAT})")
-        layout = AgentLayout.from_sizes(state["agent_ids"], state["obs_sizes"], state["n_actions"])
-        activation = ACTIVATIONS[state["activation_fn"]]
-        actor = MultiAgentActor(layout, state["n_sub_policies"], state["net_arch"], activation)
-        actor.load_state_dict(state["state_dict"])
+        try:
+            layout = AgentLayout.from_sizes(state["agent_ids"], state["obs_sizes"], state["n_actions"])
+            activation = ACTIVATIONS[state["activation_fn"]]
+            actor = MultiAgentActor(layout, state["n_sub_policies"], state["net_arch"], activation)
+            actor.load_state_dict(state["state_dict"])
+        except (KeyError, RuntimeError, TypeError, ValueError) as exc:
+            raise ValueError(f"{path} is a damaged actors file ({type(exc).__name__}: {exc}): export it again") from None
         return cls(actor, layout, state["net_arch"], activation, state["sub_policies"], state["metadata"])
 
     def check_env(self, env: Any) -> None:

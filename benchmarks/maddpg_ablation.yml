@@ -31,3 +31,7 @@ lr-decay-max-green:  # lr-decay, and no green lasts over 60 s (the env's max_gre
   learning_rate: lin_1e-3
   env_kwargs:
     max_green: 60
+
+lr-decay-60ep:  # lr-decay over 60 episodes instead of 30
+  n_timesteps: 21600
+  learning_rate: lin_1e-3

@@ -414,7 +414,10 @@ class TrafficSignalEnv(ParallelEnv):
         chosen = np.asarray(actions).reshape(-1)
         if chosen.shape[0] != len(self.signals):
             raise ValueError(f"expected {len(self.signals)} actions (one per traffic light), got {chosen.shape[0]}")
-        if chosen.dtype.kind not in "iuf" or (chosen.dtype.kind == "f" and not np.all(np.mod(chosen, 1) == 0)):
+        whole = chosen.dtype.kind in "iu" or (
+            chosen.dtype.kind == "f" and bool(np.all(np.isfinite(chosen))) and bool(np.all(np.mod(chosen, 1) == 0))
+        )
+        if not whole:
             raise ValueError(f"actions must be whole green-phase indices, got {chosen}")
         chosen = chosen.astype(np.int64)
         bad = np.flatnonzero((chosen < 0) | (chosen >= self._n_phases))

@@ -431,7 +431,7 @@ class TrafficSignalEnv(ParallelEnv):
 
     def _apply(self, chosen: np.ndarray, now: float) -> None:
         api = self._api
-        can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
+        can_switch = self._can_switch(now)
         if self.max_green is not None:
             held = can_switch & (chosen == self._phase) & (now - self._green_since >= self.max_green)
             chosen = np.where(held, (self._phase + 1) % self._n_phases, chosen)
@@ -501,9 +501,12 @@ class TrafficSignalEnv(ParallelEnv):
         self.last_readings = LaneReadings(vehicles, halting, waiting, first_wait)
         return self.last_readings
 
+    def _can_switch(self, now: float) -> np.ndarray:
+        """Which lights may change their green now: no yellow running and the minimum green served."""
+        return (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
+
     def _observe(self, readings: LaneReadings, now: float) -> np.ndarray:
-        can_switch = (now >= self._yellow_until) & (now - self._green_since >= self.min_green)
-        return self.observe(readings, self._phase, can_switch)
+        return self.observe(readings, self._phase, self._can_switch(now))
 
     def pending_vehicles(self) -> dict[str, float]:
         """The vehicles that are due but could not enter the network yet, with their delay so far (s)."""

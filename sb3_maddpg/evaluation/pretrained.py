@@ -55,18 +55,19 @@ def _read_manifest(path: Path) -> dict[str, Any]:
 
 
 def _manifest(controller: str, scenario: str | None) -> tuple[Path, dict[str, Any]]:
+    """The folder and manifest of the policy shipped for ``scenario``; a ScenarioError if there is none."""
     algo = controller.removeprefix(PREFIX)
     if algo not in ALGOS:
         raise ScenarioError(f"unknown pretrained controller {controller!r}: use one of {', '.join(PREFIX + a for a in ALGOS)}")
-    shipped = available()
-    if scenario not in shipped:
-        names = ", ".join(shipped) or "none"
+    path = pretrained_dir() / str(scenario) / f"{algo}.yml"
+    manifest = _read_manifest(path) if scenario is not None and path.is_file() else {}
+    if not manifest.get("seeds"):
+        names = ", ".join(available()) or "none"
         raise ScenarioError(
             f"no pretrained {algo} policy for scenario {scenario!r} (shipped: {names}): train one with "
             f"`sb3-maddpg train --scenario {scenario or 'NAME'} --out DIR` and evaluate DIR/model.zip"
         )
-    folder = pretrained_dir() / scenario
-    return folder, _read_manifest(folder / f"{algo}.yml")
+    return path.parent, manifest
 
 
 def pretrained_env_kwargs(controller: str, scenario: str | None) -> dict[str, Any]:
@@ -88,10 +89,10 @@ def load_pretrained(controller: str, scenario: str | None, seed: int, env: Any) 
     """
     from sb3_maddpg.maddpg.actors import MADDPGActors
 
-    _manifest(controller, scenario)
-    seeds = available()[scenario]  # type: ignore[index]
+    folder, manifest = _manifest(controller, scenario)
+    seeds = sorted(int(s) for s in manifest["seeds"])
     trained_with = seed if seed in seeds else seeds[0]
-    actors = MADDPGActors.load(pretrained_dir() / scenario / f"maddpg_seed{trained_with}.pt")  # type: ignore[operator]
+    actors = MADDPGActors.load(folder / f"maddpg_seed{trained_with}.pt")
     actors.check_env(env)
     return actors
 
@@ -110,8 +111,6 @@ def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path |
 
     folder = Path(dest or pretrained_dir()) / scenario
     folder.mkdir(parents=True, exist_ok=True)
-    for stale in folder.glob("maddpg_seed*.pt"):  # a seed not exported again must not be played
-        stale.unlink()
     env_kwargs: dict[str, Any] | None = None
     for seed, path in sorted(models.items()):
         run = load_run_config(path) or {}
@@ -125,4 +124,8 @@ def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path |
         )
     info = {"scenario": scenario, "seeds": sorted(models), "env_kwargs": env_kwargs or {}, **manifest, "versions": versions()}
     write_text_atomic(folder / "maddpg.yml", yaml.safe_dump(info, sort_keys=False))
+    exported = {f"maddpg_seed{seed}.pt" for seed in models}
+    for stale in folder.glob("maddpg_seed*.pt"):  # a seed not exported again must not lie beside the others
+        if stale.name not in exported:
+            stale.unlink()
     return folder

@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 import torch as th
-from gymnasium import spaces
 from torch import nn
 
 from sb3_maddpg.common.agent_layout import AgentLayout
@@ -138,8 +137,3 @@ class MADDPGActors:
             logits = self.actor(obs, self.sub_policies.expand(obs.shape[0], -1))
         actions = logits.argmax(dim=-1).T.numpy()
         return (actions[0] if single else actions), None
-
-    @property
-    def action_space(self) -> spaces.MultiDiscrete:
-        """The joint action space the actors act in."""
-        return spaces.MultiDiscrete(list(self.agent_layout.n_actions))

@@ -35,3 +35,35 @@ lr-decay-max-green:  # lr-decay, and no green lasts over 60 s (the env's max_gre
 lr-decay-60ep:  # lr-decay over 60 episodes instead of 30
   n_timesteps: 21600
   learning_rate: lin_1e-3
+
+lr-decay-validation:  # lr-decay, and the run keeps the policy with the lowest delay on two held-out seeds
+  learning_rate: lin_1e-3
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+lr-decay-neighbours:  # lr-decay, and each critic reads only its own and its neighbouring lights' observations and actions
+  learning_rate: lin_1e-3
+  policy_kwargs: "dict(critic_input='neighbours')"
+
+lr-decay-neighbours-validation:  # lr-decay-neighbours, and the run keeps its best policy on two held-out seeds
+  learning_rate: lin_1e-3
+  policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+lr-decay-explore:  # lr-decay, and epsilon-random actions per agent, 1 -> 0 over 80% of the run (as our IDQN)
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+
+lr-decay-explore-neighbours:  # lr-decay-explore with neighbourhood critics
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours')"

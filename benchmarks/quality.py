@@ -9,6 +9,9 @@ and the issue's target for MADDPG, with the training time MADDPG took on this ma
     OMP_NUM_THREADS=1 python benchmarks/quality.py --scenarios cologne8,paper-standin,grid4x4,ingolstadt21 --out runs/quality
 
 A scenario that is already complete in OUT is only re-tabulated, so the table can be rebuilt at no cost.
+Learners whose configuration validates on held-out seeds (``validation``, configs/maddpg.yml's
+cologne8 entry) are evaluated by their ``best_model.zip`` (``compare --load-best``); ``--final``
+evaluates every learner's final ``model.zip`` instead.
 ``--export`` writes MADDPG's actors of every seed into the package's ``pretrained/<scenario>/``
 (what ``--controller pretrained:maddpg`` plays), with the delays measured here.
 """
@@ -21,9 +24,12 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 from rich.console import Console
 from rich.table import Table
 
+from sb3_maddpg import make_env
+from sb3_maddpg.baselines.joint_dqn import MAX_JOINT_ACTIONS
 from sb3_maddpg.compare import compare, format_cell
 from sb3_maddpg.evaluation.pretrained import export_pretrained
 
@@ -36,8 +42,15 @@ RESCO = {
 # The issue's target for MADDPG's mean delay (s/veh); the paper stand-in's target is an ordering.
 TARGETS = {"cologne8": 21.0, "ingolstadt21": 59.0, "grid4x4": 32.5}
 CONTROLLERS = ("fixed", "max-pressure", "dqn", "idqn", "ddpg", "maddpg")
-# The centralized DQN's joint action is too large beyond a few lights (grid4x4: 4^16).
-JOINT_DQN_SCENARIOS = ("cologne8", "paper-standin")
+
+
+def joint_dqn_fits(scenario: str) -> bool:
+    """Whether the centralized DQN's joint action (the product of the lights' phase counts) is within its limit."""
+    env = make_env(scenario)
+    try:
+        return int(np.prod(env.action_space.nvec, dtype=object)) <= MAX_JOINT_ACTIONS
+    finally:
+        env.close()
 
 
 def training_minutes(out: Path, algo: str) -> list[float]:
@@ -66,17 +79,21 @@ def verdict(scenario: str, rows: dict[str, dict]) -> str:
 
 
 def export(out: Path, scenario: str, seeds: list[int]) -> Path:
-    """Ship the compare's MADDPG actors, with the delay each seed measured in the compare."""
-    models = {s: out / "models" / "maddpg" / f"seed{s}" / "model.zip" for s in seeds}
-    missing = [s for s in seeds if not (out / "evals" / "maddpg" / f"seed{s}.json").is_file() or not models[s].is_file()]
+    """Ship the actors of the MADDPG models the compare evaluated, with the delay each seed measured."""
+    evals = {s: out / "evals" / "maddpg" / f"seed{s}.json" for s in seeds}
+    missing = [s for s in seeds if not evals[s].is_file()]
     if missing:
         raise SystemExit(f"cannot export {scenario}: MADDPG seed(s) {missing} have no model or evaluation (diverged?)")
-    delays = {s: json.loads((out / "evals" / "maddpg" / f"seed{s}.json").read_text())["delay_mean"] for s in seeds}
+    played = {s: json.loads(evals[s].read_text()) for s in seeds}
+    models = {s: Path(played[s]["model"]) for s in seeds}
+    files = sorted({m.name for m in models.values()})
+    seeds_text, played_files = ", ".join(map(str, seeds)), " or ".join(files)
     return export_pretrained(
         models,
         scenario,
-        command=f"sb3-maddpg train --scenario {scenario} --seed S --out DIR  (S in {', '.join(map(str, seeds))})",
-        delay_mean=delays,
+        command=f"sb3-maddpg train --scenario {scenario} --seed S --out DIR (S in {seeds_text}), then DIR/{played_files}",
+        model_file=files[0] if len(files) == 1 else files,
+        delay_mean={s: played[s]["delay_mean"] for s in seeds},
     )
 
 
@@ -87,6 +104,9 @@ def main() -> None:
     parser.add_argument("--out", default="runs/quality", help="one compare folder per scenario in here (resumed)")
     parser.add_argument("--timesteps", type=int, help="every learner's budget (default: configs/maddpg.yml's)")
     parser.add_argument("--export", action="store_true", help="ship MADDPG's actors as pretrained:maddpg")
+    parser.add_argument(
+        "--final", action="store_true", help="evaluate the learners' final model.zip, not the validated best_model.zip"
+    )
     args = parser.parse_args()
     console = Console()
     table = Table(title=f"average delay (s/veh), mean ± std over seeds {args.seeds}")
@@ -94,9 +114,11 @@ def main() -> None:
         table.add_column(col, justify="left" if col in ("scenario", "controller") else "right")
     notes = []
     for scenario in args.scenarios.split(","):
-        controllers = [c for c in CONTROLLERS if c != "dqn" or scenario in JOINT_DQN_SCENARIOS]
+        controllers = [c for c in CONTROLLERS if c != "dqn" or joint_dqn_fits(scenario)]
         out = Path(args.out) / scenario
-        result = compare(scenario, controllers, out, seeds=args.seeds, timesteps=args.timesteps, console=console)
+        result = compare(
+            scenario, controllers, out, seeds=args.seeds, timesteps=args.timesteps, load_best=not args.final, console=console
+        )
         rows = {row["controller"]: row for row in result["rows"]}
         for row in result["rows"]:
             published = RESCO.get(scenario, {}).get(row["controller"])

@@ -36,10 +36,18 @@ sb3_maddpg/tiny-v0:
     preset: resco
 
 sb3_maddpg/cologne8-v0:
-  # RESCO's settings (10 s decisions, 3 s yellow); 30 episodes of 360 decisions
+  # RESCO's settings (10 s decisions, 3 s yellow); 30 episodes of 360 decisions. Each critic reads
+  # its own and its neighbouring lights' observations and actions. From episode 10 on, each
+  # episode's policy plays two held-out SUMO seeds; the run keeps the best as best_model.zip
+  # (`sb3-maddpg compare --load-best`; README "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
+  policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
 
 sb3_maddpg/paper-standin-v0:
   # Decisions every 10 s instead of the paper's 1 s (the paper's 4 s yellow and 5 s min green stay):

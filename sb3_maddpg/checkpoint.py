@@ -18,7 +18,7 @@ import pickle
 import random
 import shutil
 import zipfile
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -128,7 +128,14 @@ def _digest(path: Path) -> dict[str, Any]:
     return {"size": path.stat().st_size, "sha256": sha.hexdigest()}
 
 
-def save_checkpoint(root: Path, model: BaseAlgorithm, step: int, curve_path: Path, curve_state: dict[str, Any]) -> Path:
+def save_checkpoint(
+    root: Path,
+    model: BaseAlgorithm,
+    step: int,
+    curve_path: Path,
+    curve_state: dict[str, Any],
+    extras: Sequence[Path] = (),
+) -> Path:
     """Write a complete checkpoint ``root/step-<step>/`` and delete the older ones; return its folder.
 
     :param root: the checkpoint folder (``OUT/checkpoint``)
@@ -136,6 +143,8 @@ def save_checkpoint(root: Path, model: BaseAlgorithm, step: int, curve_path: Pat
     :param step: network decisions so far
     :param curve_path: the learning curve CSV (copied as it is)
     :param curve_state: the learning curve's counters: ``episodes`` and ``elapsed`` (seconds)
+    :param extras: further files of the run to restore with the checkpoint (those that exist are
+        copied: the validation's ``validation.csv`` and ``best_model.zip``)
     """
     folder = root / f"step-{step:09d}"
     folder.mkdir(parents=True, exist_ok=True)  # a leftover partial folder of this step is overwritten
@@ -156,11 +165,15 @@ def save_checkpoint(root: Path, model: BaseAlgorithm, step: int, curve_path: Pat
     write_atomic(folder / "replay_buffer.pkl", model.save_replay_buffer)
     write_atomic(folder / "state.pkl", lambda path: save_to_pkl(path, state))
     write_atomic(folder / "learning_curve.csv", lambda path: shutil.copyfile(curve_path, path))
+    kept = [extra for extra in extras if extra.is_file()]
+    for extra in kept:
+        write_atomic(folder / extra.name, lambda path, source=extra: shutil.copyfile(source, path))
     manifest = {
         "step": step,
         "timesteps": model.num_timesteps,
         "episodes": curve_state["episodes"],
-        "files": {name: _digest(folder / name) for name in FILES},
+        "files": {name: _digest(folder / name) for name in (*FILES, *(extra.name for extra in kept))},
+        "extras": [extra.name for extra in kept],
     }
     write_json_atomic(folder / MANIFEST, manifest)  # from here on the checkpoint is complete
     for old in root.glob("step-*"):
@@ -177,12 +190,26 @@ class Checkpoint:
     :param step: network decisions done
     :param episodes: training episodes in its learning curve
     :param state: what ``state.pkl`` holds: random states, env seed streams, learning-curve counters
+    :param extras: names of the further run files it holds (see :func:`save_checkpoint`)
     """
 
     folder: Path
     step: int
     episodes: int
     state: dict[str, Any]
+    extras: tuple[str, ...] = ()
+
+    def restore_extras(self, out_dir: Path, names: Sequence[str]) -> None:
+        """Put the run files ``names`` back into ``out_dir`` as they were at the checkpoint (absent then: removed).
+
+        :param out_dir: the run's folder
+        :param names: the files the run keeps in its checkpoints
+        """
+        for name in names:
+            if name in self.extras:
+                write_atomic(out_dir / name, lambda path, source=self.folder / name: shutil.copyfile(source, path))
+            else:
+                (out_dir / name).unlink(missing_ok=True)
 
     def env_seed(self, run_seed: int) -> int | None:
         """The seed to build the resumed run's VecEnv with.
@@ -246,9 +273,10 @@ def latest_checkpoint(root: Path) -> Checkpoint | None:
     try:
         manifest = json.loads(manifest_path.read_text())
         step, episodes, files = int(manifest["step"]), int(manifest["episodes"]), dict(manifest["files"])
+        extras = tuple(str(name) for name in manifest.get("extras", []))
     except (ValueError, KeyError, TypeError) as exc:
         raise CheckpointError(f"checkpoint manifest {manifest_path} is unreadable ({exc}): remove {folder}") from None
-    for name in FILES:
+    for name in (*FILES, *extras):
         path, expected = folder / name, files.get(name)
         if not path.is_file():
             raise CheckpointError(f"checkpoint file {path} is missing: restore it, or remove {folder} and train again")
@@ -264,7 +292,7 @@ def latest_checkpoint(root: Path) -> Checkpoint | None:
                 f"checkpoint file {path} is truncated or corrupt ({detail}): "
                 f"restore it, or remove {folder} and train again without --resume"
             )
-    return Checkpoint(folder, step, episodes, _load(folder / "state.pkl", load_from_pkl))
+    return Checkpoint(folder, step, episodes, _load(folder / "state.pkl", load_from_pkl), extras)
 
 
 class CheckpointCallback(BaseCallback):
@@ -278,13 +306,15 @@ class CheckpointCallback(BaseCallback):
     :param root: the checkpoint folder (``OUT/checkpoint``)
     :param every: network decisions between checkpoints
     :param curve: the run's learning curve (its CSV is copied, its counters saved)
+    :param extras: further run files to save with each checkpoint (see :func:`save_checkpoint`)
     """
 
-    def __init__(self, root: Path, every: int, curve: LearningCurveCallback) -> None:
+    def __init__(self, root: Path, every: int, curve: LearningCurveCallback, extras: Sequence[Path] = ()) -> None:
         super().__init__()
         self.root = root
         self.every = every
         self.curve = curve
+        self.extras = tuple(extras)
 
     def _decisions(self) -> int:
         return self.model.num_timesteps // self.curve.steps_per_decision
@@ -296,7 +326,7 @@ class CheckpointCallback(BaseCallback):
         decisions = self._decisions()
         if decisions >= self._next:
             curve_state = {"episodes": self.curve.episodes, "elapsed": self.curve.elapsed}
-            save_checkpoint(self.root, self.model, decisions, self.curve.path, curve_state)
+            save_checkpoint(self.root, self.model, decisions, self.curve.path, curve_state, self.extras)
             self._next = (decisions // self.every + 1) * self.every
 
     def _on_step(self) -> bool:

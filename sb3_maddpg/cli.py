@@ -117,7 +117,13 @@ def cmd_compare(args: argparse.Namespace, console: Console) -> None:
 
     try:
         result = compare(
-            args.scenario, args.algos, args.out, seeds=args.seeds, timesteps=args.timesteps, progress=not args.no_progress
+            args.scenario,
+            args.algos,
+            args.out,
+            seeds=args.seeds,
+            timesteps=args.timesteps,
+            load_best=args.load_best,
+            progress=not args.no_progress,
         )
     except KeyboardInterrupt:
         console.print(f"run the same command again to resume: what finished is kept in {args.out}")
@@ -197,6 +203,11 @@ def build_parser() -> argparse.ArgumentParser:
     cp.add_argument("--timesteps", type=int, help="every learner's budget (default: configs/maddpg.yml's n_timesteps)")
     cp.add_argument("--seeds", default="0,1,2", help="training and evaluation seeds (default 0,1,2)")
     cp.add_argument("--out", required=True, help="the comparison's folder; an existing one is resumed")
+    cp.add_argument(
+        "--load-best",
+        action="store_true",
+        help="evaluate the best_model.zip of learners whose config validates on held-out seeds (default: the final model.zip)",
+    )
     cp.add_argument("--no-progress", action="store_true", help="no progress bars")
     cp.set_defaults(func=cmd_compare)
     return parser

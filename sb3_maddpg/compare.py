@@ -28,6 +28,10 @@ Rules of the comparison:
   last) or its ``diverged.json`` does; an evaluation once its JSON exists and is newer than the
   model. A second call with the same ``out_dir`` redoes nothing that is done; a folder holding a
   comparison with another scenario, budget or env settings is refused.
+- **Best models**: with ``load_best`` (rl-zoo's ``--load-best``), a learner whose configuration
+  validates (a ``validation`` entry, :mod:`sb3_maddpg.validation`) is evaluated by the run's
+  ``best_model.zip``, the policy of lowest delay on held-out seeds; the others by ``model.zip``, the
+  final policy. Each evaluation records the model file it played; switching re-evaluates.
 - **Divergence**: a training that raises ``FloatingPointError`` or a NaN ``ValueError``, or that
   ends with non-finite weights, is recorded in ``diverged.json`` and not evaluated; an evaluation
   whose table metrics are NaN counts as diverged too. Such seeds are left out of the mean and the
@@ -57,6 +61,7 @@ from sb3_maddpg.common.utils import write_json_atomic, write_text_atomic
 from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.evaluation.runner import controller_names
+from sb3_maddpg.validation import BEST_MODEL
 
 # (evaluate()'s key, results.csv prefix, results.md header, number format)
 METRICS = (
@@ -85,6 +90,11 @@ class Layout:
 
     def model(self, algo: str, seed: int) -> Path:
         return self.run_dir(algo, seed) / "model.zip"
+
+    def policy(self, algo: str, seed: int, load_best: bool) -> Path:
+        """The model to evaluate: the run's ``best_model.zip`` with ``load_best`` where it validated, else ``model.zip``."""
+        best = self.run_dir(algo, seed) / BEST_MODEL
+        return best if load_best and best.is_file() else self.model(algo, seed)
 
     def diverged(self, algo: str, seed: int) -> Path:
         return self.run_dir(algo, seed) / "diverged.json"
@@ -248,10 +258,13 @@ def evaluate_controller(layout: Layout, controller: str, settings: Mapping[str, 
     learner = controller in training.ALGOS
     if learner and layout.diverged(controller, seed).is_file():
         return None
-    model = layout.model(controller, seed) if learner else None
-    # A model retrained after its evaluation (e.g. its folder was replaced) makes that evaluation stale.
+    model = layout.policy(controller, seed, settings.get("load_best", False)) if learner else None
+    # A model retrained after its evaluation (e.g. its folder was replaced), or another model file of
+    # the run (load_best switched), makes that evaluation stale.
     if path.is_file() and (model is None or path.stat().st_mtime >= model.stat().st_mtime):
-        return json.loads(path.read_text())
+        done = json.loads(path.read_text())
+        if model is None or done.get("model") == str(model):
+            return done
     target = str(model) if model is not None else controller
     result = evaluate(target, settings["scenario"], seed=seed, env_kwargs=settings["env_kwargs"])
     result = {**result, "controller": controller, "model": str(model) if model is not None else None}
@@ -401,6 +414,7 @@ def compare(
     *,
     seeds: str | Sequence[int] = (0, 1, 2),
     timesteps: int | None = None,
+    load_best: bool = False,
     progress: bool = True,
     console: Console | None = None,
 ) -> dict[str, Any]:
@@ -414,11 +428,12 @@ def compare(
     :param out_dir: the comparison's folder (created, or resumed)
     :param seeds: training and evaluation seeds
     :param timesteps: every learner's training budget (default: MADDPG's ``n_timesteps`` for the scenario)
+    :param load_best: evaluate the ``best_model.zip`` of learners that validate (see the module docstring)
     :param progress: show the overall progress bar and SB3's per training
     :param console: where the progress bar is drawn (default: rich's)
     """
     names, seed_list = parse_controllers(controllers), parse_seeds(seeds)
-    settings = resolve_settings(scenario, names, seed_list, timesteps)
+    settings = {**resolve_settings(scenario, names, seed_list, timesteps), "load_best": load_best}
     layout = Layout(Path(out_dir))
     _check_resumable(layout, settings)
     write_json_atomic(layout.root / "compare.json", {**settings, "versions": training.versions()})

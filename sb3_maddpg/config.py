@@ -3,7 +3,8 @@
 Top-level keys are scenario names or gymnasium ids (``cologne8`` or ``sb3_maddpg/cologne8-v0``),
 plus ``default``, whose values every scenario starts from. Each entry holds the algorithm's
 constructor arguments and rl-zoo's special keys: ``n_timesteps``, ``policy``, ``policy_kwargs``
-(a Python expression in a string, as rl-zoo writes it), ``env_kwargs`` and ``n_envs``. A learning
+(a Python expression in a string, as rl-zoo writes it), ``env_kwargs`` and ``n_envs``, and our
+``validation`` (model selection on held-out seeds, :mod:`sb3_maddpg.validation`). A learning
 rate may be ``lin_<value>`` (linear decay to 0, as in rl-zoo). Unknown keys are an error that
 names them and the closest valid key.
 """
@@ -21,7 +22,14 @@ import torch as th
 import yaml
 from stable_baselines3.common.utils import LinearSchedule
 
-SPECIAL_KEYS = {"n_timesteps": int, "policy": str, "policy_kwargs": (str, dict), "env_kwargs": dict, "n_envs": int}
+SPECIAL_KEYS = {
+    "n_timesteps": int,
+    "policy": str,
+    "policy_kwargs": (str, dict),
+    "env_kwargs": dict,
+    "n_envs": int,
+    "validation": dict,  # model selection on held-out seeds (sb3_maddpg.validation)
+}
 COUNT_KEYS = ("n_timesteps", "n_envs")  # rl-zoo writes them as floats too (`!!float 1e6`)
 # Constructor arguments the training run sets itself.
 RESERVED = {"env", "seed", "tensorboard_log", "verbose", "device", "_init_setup_model"}
@@ -76,6 +84,10 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
         if (expected is not None and not isinstance(value, expected)) or (expected is int and isinstance(value, bool)):
             names = " or ".join(t.__name__ for t in (expected if isinstance(expected, tuple) else (expected,)))
             raise ConfigError(f"{where}: {key} must be {names}, got {value!r}")
+        if key == "validation":
+            from sb3_maddpg.validation import ValidationSettings
+
+            ValidationSettings.from_config(value, where)
 
 
 def _policy_kwargs(value: str | dict, where: str) -> dict[str, Any]:

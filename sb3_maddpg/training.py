@@ -2,7 +2,8 @@
 
 ``train(...)`` writes into its output folder: ``model.zip``, ``config.yml`` (the resolved
 hyperparameters, the environment settings, the seed and the package versions), the per-episode
-``learning_curve.csv``, TensorBoard logs under ``tensorboard/`` and, while it trains with
+``learning_curve.csv``, TensorBoard logs under ``tensorboard/``, with a ``validation`` entry
+``validation.csv`` and ``best_model.zip`` (see :mod:`sb3_maddpg.validation`) and, while it trains with
 ``checkpoint_every``, resumable checkpoints under ``checkpoint/`` (see :mod:`sb3_maddpg.checkpoint`).
 """
 
@@ -37,6 +38,8 @@ from sb3_maddpg.checkpoint import (
 )
 from sb3_maddpg.common.utils import data_dir, write_text_atomic
 from sb3_maddpg.envs.joint_env import make_env
+from sb3_maddpg.validation import FILES as VALIDATION_FILES
+from sb3_maddpg.validation import ValidationCallback, ValidationSettings
 
 
 @dataclass(frozen=True)
@@ -331,6 +334,9 @@ def train(
                 f"{out} holds a checkpoint of an unfinished run: continue it with `sb3-maddpg train --resume {out}`, "
                 f"or delete {checkpoints} to start over"
             )
+    validation = hyperparams.get("validation")
+    if validation is not None:
+        validation = ValidationSettings.from_config(validation, f"{config_file} [{config_key or scenario}]")
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
     env_kwargs, n_envs = hyperparams["env_kwargs"], hyperparams.get("n_envs", 1)
@@ -348,6 +354,8 @@ def train(
         if checkpoint is None:
             out.mkdir(parents=True, exist_ok=True)  # after the env: bad input leaves no empty run folder
             shutil.rmtree(checkpoints, ignore_errors=True)  # partial checkpoints an earlier run left
+            for name in VALIDATION_FILES:  # an earlier run's best model is not this run's
+                (out / name).unlink(missing_ok=True)
             model = algo_class(
                 hyperparams.get("policy", "MlpPolicy"),
                 venv,
@@ -374,9 +382,13 @@ def train(
             model = checkpoint.load_model(algo_class, venv, verbose=verbose, tensorboard_log=str(out / "tensorboard"))
             # The curve as it was at the checkpoint: rows of episodes finished after it are dropped.
             write_atomic(curve_path, lambda path: shutil.copyfile(checkpoint.folder / "learning_curve.csv", path))
+            checkpoint.restore_extras(out, VALIDATION_FILES)
             callbacks.append(RestoreRandomState(checkpoint.state))
+        if validation is not None:
+            callbacks.append(ValidationCallback(validation, out, scenario, env_kwargs, per_decision))
         if checkpoint_every is not None:
-            callbacks.append(CheckpointCallback(checkpoints, checkpoint_every, curve))
+            extras = [out / name for name in VALIDATION_FILES]
+            callbacks.append(CheckpointCallback(checkpoints, checkpoint_every, curve, extras))
         model.learn(
             n_timesteps * per_decision - model.num_timesteps,
             callback=CallbackList(callbacks),

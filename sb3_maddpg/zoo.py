@@ -13,6 +13,8 @@ the training and evaluation envs get a process each.
 
 from __future__ import annotations
 
+from typing import Any
+
 
 def register() -> None:
     """Add MADDPG to rl-zoo3's ALGOS table (needs the ``zoo`` extra: ``pip install sb3-maddpg[zoo]``)."""
@@ -27,6 +29,17 @@ def register() -> None:
     rl_zoo3.ALGOS["maddpg"] = MADDPG
     rl_zoo3.train.ALGOS = rl_zoo3.ALGOS
     rl_zoo3.exp_manager.ALGOS = rl_zoo3.ALGOS
+    manager = rl_zoo3.exp_manager.ExperimentManager
+    if not getattr(manager, "_sb3_maddpg_patched", False):
+        preprocess = manager._preprocess_hyperparams
+
+        def without_validation(self: Any, hyperparams: dict[str, Any]) -> Any:
+            # Our `validation` key is sb3-maddpg train's model selection; rl-zoo3 selects with its own
+            # --eval-freq, and would pass the key to the model's constructor.
+            return preprocess(self, {k: v for k, v in hyperparams.items() if k != "validation"})
+
+        manager._preprocess_hyperparams = without_validation
+        manager._sb3_maddpg_patched = True
 
 
 def main() -> None:

@@ -16,6 +16,7 @@ from sb3_maddpg.maddpg import MADDPG, MlpPolicy
 
 FAST = dict(learning_starts=200, batch_size=64)
 HETEROGENEOUS = dict(n_agents=3, n_actions=(2, 3, 4), n_distractors=(0, 2, 1))
+CHAIN = ((1,), (0, 2), (1, 3), (2,))  # four agents in a row
 
 
 def _make_env(**kwargs) -> CueMatchingEnv:
@@ -30,8 +31,9 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         (dict(n_agents=3, n_actions=4), dict(policy_kwargs=dict(share_critic=True))),
         (dict(n_agents=3), dict(n_sub_policies=2)),
         (dict(n_agents=3, n_actions=3), dict(critic_loss="huber")),
+        (dict(n_agents=4, neighbours=CHAIN), dict(policy_kwargs=dict(critic_input="neighbours"))),
     ],
-    ids=["separate-critics", "heterogeneous", "shared-critic", "ensemble", "huber-critic-loss"],
+    ids=["separate-critics", "heterogeneous", "shared-critic", "ensemble", "huber-critic-loss", "neighbourhood-critics"],
 )
 def test_reaches_the_optimum(env_kwargs, model_kwargs):
     env = CueMatchingEnv(**env_kwargs)
@@ -207,3 +209,51 @@ def test_bad_model_files(tmp_path):
     (tmp_path / "truncated.zip").write_bytes(truncated)
     with pytest.raises(ValueError, match=r"not a model file|not a complete MADDPG model"):
         MADDPG.load(tmp_path / "truncated.zip")
+
+
+def test_neighbourhood_critics_read_only_their_neighbours(tmp_path):
+    env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)
+    model = MADDPG(env, seed=0, **FAST, policy_kwargs=dict(critic_input="neighbours")).learn(300)
+    critic, layout = model.critic, model.agent_layout
+    obs, actions = th.rand(8, layout.obs_dim), critic.one_hot(th.tensor([[0, 1, 1, 2]] * 8))
+    q = critic(obs, actions)
+    far = obs.clone()
+    far[:, layout.obs_slices[3]] += 3.0  # agent 3 is no neighbour of agent 0 or 1
+    other = critic.one_hot(th.tensor([[0, 1, 1, 0]] * 8))  # nor is its action
+    for changed in (critic(far, actions), critic(obs, other)):
+        assert th.equal(changed[:2], q[:2]) and not th.allclose(changed[2:], q[2:])
+    # The masked first-layer weights get no gradient: training leaves them where they started.
+    initial = MADDPG(env, seed=0, **FAST, policy_kwargs=dict(critic_input="neighbours")).critic.input_layer.weight
+    outside = critic.input_mask.expand_as(initial) == 0
+    assert outside.any() and th.equal(critic.input_layer.weight[outside], initial[outside])
+    model.save(tmp_path / "model.zip")
+    loaded = MADDPG.load(tmp_path / "model.zip", env=env)
+    assert loaded.policy.critic_input == "neighbours" and th.equal(loaded.critic(obs, actions), q)
+
+
+def test_neighbourhood_critics_refuse_what_they_cannot_do():
+    with pytest.raises(ValueError, match="critic_input='neighbours' needs an env whose agent layout lists"):
+        MADDPG(CueMatchingEnv(), policy_kwargs=dict(critic_input="neighbours"))
+    env = CueMatchingEnv(n_agents=4, neighbours=CHAIN)
+    with pytest.raises(ValueError, match="cannot go with share_critic=True"):
+        MADDPG(env, policy_kwargs=dict(critic_input="neighbours", share_critic=True))
+    with pytest.raises(ValueError, match="critic_input='local' is unknown: use one of joint, neighbours"):
+        MADDPG(env, policy_kwargs=dict(critic_input="local"))
+    with pytest.raises(ValueError, match="neighbours must list, per agent, other agents' indices"):
+        CueMatchingEnv(n_agents=2, neighbours=((0,), (0,)))
+
+
+def test_random_action_schedule_explores_then_decays():
+    env = CueMatchingEnv(n_agents=3, n_actions=(2, 3, 4))
+    # Always random: the stored actions are uniform over every agent's own phases, whatever the actors prefer.
+    model = MADDPG(env, seed=0, **FAST, exploration_initial_eps=1.0, exploration_final_eps=1.0).learn(1200)
+    stored = model.replay_buffer.actions[: model.replay_buffer.pos, 0, :3].astype(int)
+    for agent, n in enumerate(env.n_actions):
+        counts = np.bincount(stored[:, agent], minlength=n)
+        assert len(counts) == n and np.allclose(counts / counts.sum(), 1 / n, atol=0.06), (agent, counts)
+    # 1 -> 0 over the first half: the rate is DQN's linear schedule, and then the actors act alone.
+    model = MADDPG(env, seed=0, **FAST, exploration_fraction=0.5, exploration_initial_eps=1.0).learn(400)
+    assert model.exploration_rate == 0.0 and model.exploration_schedule(0.75) == pytest.approx(0.5)
+    for name in ("exploration_fraction", "exploration_initial_eps", "exploration_final_eps"):
+        with pytest.raises(ValueError, match=f"{name} must be a number in \\[0, 1\\], got 1.5"):
+            MADDPG(env, **{name: 1.5})

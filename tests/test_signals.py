@@ -218,3 +218,23 @@ def test_recording_queues_every_second_does_not_change_the_episode(open_env, tmp
     np.testing.assert_array_equal(obs_a, obs_b)
     assert states_a == states_b and Y01 in states_a.values() and Y10 in states_a.values()
     assert history_a == [] and len(history_b) == 120
+
+
+def test_neighbours_are_the_lights_one_road_away_on_grid4x4(open_env) -> None:
+    """On the grid every road joins two lights: sumolib's edges give the neighbours the env found through SUMO's lanes."""
+    import sumolib
+
+    from sb3_maddpg.envs.scenarios import get_scenario
+
+    env = open_env("grid4x4")
+    layout = env.agent_layout
+    net = sumolib.net.readNet(str(get_scenario("grid4x4").net_file))
+    index = {tls: i for i, tls in enumerate(layout.agent_ids)}
+    expected = [set() for _ in index]
+    for edge in net.getEdges():
+        a, b = edge.getFromNode().getID(), edge.getToNode().getID()
+        if a in index and b in index:
+            expected[index[a]].add(index[b])
+            expected[index[b]].add(index[a])
+    assert [set(n) for n in layout.neighbours] == expected
+    assert sorted(len(n) for n in layout.neighbours) == [2] * 4 + [3] * 8 + [4] * 4  # corners, sides, inside

@@ -4,11 +4,13 @@ seeds:
 - 1
 - 2
 env_kwargs: {}
-command: sb3-maddpg train --scenario cologne8 --seed S --out DIR  (S in 0, 1, 2)
+command: sb3-maddpg train --scenario cologne8 --seed S --out DIR (S in 0, 1, 2), then
+  DIR/best_model.zip
+model_file: best_model.zip
 delay_mean:
-  0: 20.894921798631476
-  1: 25.775659824046922
-  2: 21.36709677419355
+  0: 20.36320136852395
+  1: 20.683817204301075
+  2: 21.40581133919844
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

@@ -8,7 +8,7 @@ agent and how many discrete actions (phases) each agent has. It knows nothing ab
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import gymnasium as gym
 import numpy as np
@@ -21,11 +21,15 @@ class AgentLayout:
     :param agent_ids: the agents, in the order their observations are concatenated
     :param obs_slices: for each agent, the slice of the joint observation vector it observes
     :param n_actions: for each agent, the number of its discrete actions
+    :param neighbours: for each agent, the indices of the agents it interacts with (e.g. the lights
+        it feeds or is fed by), or None if the env does not say; not part of equality, so that models
+        saved before this field existed still match their env
     """
 
     agent_ids: tuple[str, ...]
     obs_slices: tuple[slice, ...]
     n_actions: tuple[int, ...]
+    neighbours: tuple[tuple[int, ...], ...] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         if not (len(self.agent_ids) == len(self.obs_slices) == len(self.n_actions)):
@@ -34,18 +38,30 @@ class AgentLayout:
             raise ValueError("AgentLayout: at least one agent is needed")
         if any(n < 1 for n in self.n_actions):
             raise ValueError(f"AgentLayout: every agent needs at least one action, got {self.n_actions}")
+        n = len(self.agent_ids)
+        if self.neighbours is not None and (
+            len(self.neighbours) != n or any(not 0 <= j < n or j == i for i, near in enumerate(self.neighbours) for j in near)
+        ):
+            raise ValueError(f"AgentLayout: neighbours must list, per agent, other agents' indices, got {self.neighbours}")
 
     @classmethod
-    def from_sizes(cls, agent_ids: list[str] | tuple[str, ...], obs_sizes: list[int], n_actions: list[int]) -> AgentLayout:
+    def from_sizes(
+        cls,
+        agent_ids: list[str] | tuple[str, ...],
+        obs_sizes: list[int],
+        n_actions: list[int],
+        neighbours: tuple[tuple[int, ...], ...] | None = None,
+    ) -> AgentLayout:
         """Build a layout whose agents' observations are concatenated back to back.
 
         :param agent_ids: the agents, in order
         :param obs_sizes: the observation size of each agent
         :param n_actions: the number of discrete actions of each agent
+        :param neighbours: per agent, the indices of its neighbours (None: unknown)
         """
         bounds = np.concatenate([[0], np.cumsum(obs_sizes)]).astype(int)
         slices = tuple(slice(int(a), int(b)) for a, b in itertools.pairwise(bounds))
-        return cls(tuple(agent_ids), slices, tuple(int(n) for n in n_actions))
+        return cls(tuple(agent_ids), slices, tuple(int(n) for n in n_actions), neighbours)
 
     @property
     def n_agents(self) -> int:

@@ -29,6 +29,7 @@ class CueMatchingEnv(gym.Env):
     :param n_distractors: noise observations per agent (an int for all, or one per agent)
     :param episode_length: steps per episode (then truncated)
     :param bonus: team bonus when every agent matches its cue
+    :param neighbours: per agent, the indices of its neighbours (for neighbourhood critics); None: not given
     """
 
     metadata: dict[str, Any] = {"render_modes": []}
@@ -40,13 +41,16 @@ class CueMatchingEnv(gym.Env):
         n_distractors: int | Sequence[int] = 0,
         episode_length: int = 10,
         bonus: float = 1.0,
+        neighbours: Sequence[Sequence[int]] | None = None,
     ) -> None:
         self.n_actions = self._per_agent(n_actions, n_agents, "n_actions")
         self.n_distractors = self._per_agent(n_distractors, n_agents, "n_distractors")
         self.episode_length = episode_length
         self.bonus = bonus
         obs_sizes = [a + d for a, d in zip(self.n_actions, self.n_distractors)]
-        self.agent_layout = AgentLayout.from_sizes([f"agent_{i}" for i in range(n_agents)], obs_sizes, list(self.n_actions))
+        near = None if neighbours is None else tuple(tuple(int(j) for j in n) for n in neighbours)
+        ids = [f"agent_{i}" for i in range(n_agents)]
+        self.agent_layout = AgentLayout.from_sizes(ids, obs_sizes, list(self.n_actions), near)
         self.observation_space = gym.spaces.Box(0.0, 1.0, shape=(sum(obs_sizes),), dtype=np.float32)
         self.action_space = gym.spaces.MultiDiscrete(list(self.n_actions))
         self._cues = np.zeros(n_agents, dtype=np.int64)

@@ -94,3 +94,34 @@ class SignalLayout:
         )
         capacity = np.array([max(api.lane.getLength(lane) / VEHICLE_SPACE_M, 1.0) for lane in in_lanes], dtype=np.float32)
         return cls(tls_id, greens, in_lanes, out_lanes, capacity, movements)
+
+
+def neighbour_lights(api: Any, layouts: tuple[SignalLayout, ...], max_hops: int = 3) -> tuple[tuple[int, ...], ...]:
+    """For each light, the lights it feeds or is fed by: traffic leaving one reaches the other's
+    incoming lanes within ``max_hops`` lanes, through junctions without a light of their own.
+
+    :param api: a started simulation's API (libsumo or a traci connection)
+    :param layouts: the lights, in agent order
+    :param max_hops: lanes followed downstream from a light's outgoing lanes
+    :return: per light, the indices of its neighbours (sorted; itself excluded)
+    """
+    owners: dict[str, set[int]] = {}
+    for j, layout in enumerate(layouts):
+        for lane in layout.in_lanes:
+            owners.setdefault(lane, set()).add(j)
+    near: list[set[int]] = [set() for _ in layouts]
+    for i, layout in enumerate(layouts):
+        frontier, seen = set(layout.out_lanes), set(layout.out_lanes)
+        for _ in range(max_hops):
+            following: set[str] = set()
+            for lane in frontier:
+                if lane in owners:  # a light's incoming lane: the search stops there
+                    near[i] |= owners[lane] - {i}
+                    continue
+                following |= {link[0] for link in api.lane.getLinks(lane)} - seen
+            seen |= following
+            frontier = following
+    for i, found in enumerate(near):  # feeding works both ways for the critics
+        for j in found:
+            near[j].add(i)
+    return tuple(tuple(sorted(found)) for found in near)

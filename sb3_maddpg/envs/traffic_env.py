@@ -18,7 +18,7 @@ from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWar
 from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction, observation_space
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
-from sb3_maddpg.envs.signals import SignalLayout, yellow_state
+from sb3_maddpg.envs.signals import SignalLayout, neighbour_lights, yellow_state
 from sb3_maddpg.envs.sumo import SIMULATION_FAILURES, Simulation, libsumo_in_use
 
 VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
@@ -42,8 +42,10 @@ def _positive_int(name: str, value: Any, minimum: int) -> int:
 
 
 @functools.cache
-def _read_signals(args: tuple[str, ...], backend: str, name: str) -> tuple[SignalLayout, ...]:
-    """Read every traffic light's structure with a short-lived simulation (cached per input files)."""
+def _read_signals(
+    args: tuple[str, ...], backend: str, name: str
+) -> tuple[tuple[SignalLayout, ...], tuple[tuple[int, ...], ...]]:
+    """Every traffic light's structure and which lights neighbour which, read with a short-lived simulation (cached)."""
     # A probe must not replace a running libsumo simulation of this process: use a subprocess then.
     sim = Simulation(list(args), backend="traci" if backend == "libsumo" and libsumo_in_use() else backend, name=name)
     api = sim.start()
@@ -51,7 +53,8 @@ def _read_signals(args: tuple[str, ...], backend: str, name: str) -> tuple[Signa
         tls_ids = sorted(api.trafficlight.getIDList())
         if not tls_ids:
             raise ScenarioError(f"{name} has no traffic lights: nothing to control")
-        return tuple(SignalLayout.from_sumo(api, tls) for tls in tls_ids)
+        layouts = tuple(SignalLayout.from_sumo(api, tls) for tls in tls_ids)
+        return layouts, neighbour_lights(api, layouts)
     finally:
         sim.close()
 
@@ -64,7 +67,9 @@ class TrafficSignalEnv(ParallelEnv):
     seconds (spanning several decisions when ``delta_time < yellow_time``, as in the paper's 1 s
     steps with 4 s yellow); while it runs, and until the green has lasted ``min_green`` seconds,
     the agent's choice is ignored. See :mod:`sb3_maddpg.envs.observations` and
-    :mod:`sb3_maddpg.envs.rewards` for what agents see and get.
+    :mod:`sb3_maddpg.envs.rewards` for what agents see and get. ``neighbours`` lists, per agent,
+    the agents whose traffic reaches it or that its traffic reaches (see
+    :func:`~sb3_maddpg.envs.signals.neighbour_lights`): what MADDPG's neighbourhood critics read.
 
     :param net_file: the SUMO network (.net.xml)
     :param route_file: the demand: one route file or a list of them
@@ -176,7 +181,7 @@ class TrafficSignalEnv(ParallelEnv):
             *("--time-to-teleport", str(time_to_teleport), "--no-step-log", "true", "--no-warnings", "true"),
             *map(str, sumo_args),
         ]
-        self.signals = _read_signals(tuple(self._base_args), backend, self.name)
+        self.signals, self.neighbours = _read_signals(tuple(self._base_args), backend, self.name)
         self.possible_agents = [s.tls_id for s in self.signals]
         self.agents: list[str] = []
         self._observation_spaces = {s.tls_id: observation_space(observation, s) for s in self.signals}

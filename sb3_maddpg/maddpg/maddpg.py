@@ -16,7 +16,7 @@ from stable_baselines3.common.noise import ActionNoise
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
-from stable_baselines3.common.utils import get_parameters_by_name, polyak_update
+from stable_baselines3.common.utils import LinearSchedule, get_parameters_by_name, polyak_update
 
 from sb3_maddpg.common.agent_layout import AgentLayout, get_agent_layout
 from sb3_maddpg.common.buffers import MultiAgentReplayBuffer, MultiAgentReplayBufferSamples
@@ -70,6 +70,11 @@ class MADDPG(OffPolicyAlgorithm):
     :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
     :param critic_loss: ``"mse"`` (the paper's squared TD error) or ``"huber"`` (smooth L1, as SB3's
         DQN): bounds the pull of the huge TD errors of a congested network on the critics
+    :param exploration_fraction: fraction of the training over which the probability of a random
+        action falls from ``exploration_initial_eps`` to ``exploration_final_eps`` (SB3 DQN's schedule)
+    :param exploration_initial_eps: initial probability that an agent takes a uniformly random action
+        instead of its actor's sample in a rollout step, independently per agent (0: never, Table 1)
+    :param exploration_final_eps: final probability of a random action
     :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
     :param replay_buffer_kwargs: keyword arguments of the replay buffer
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``,
@@ -104,6 +109,9 @@ class MADDPG(OffPolicyAlgorithm):
         shared_reward: bool = False,
         max_grad_norm: float | None = 1.0,
         critic_loss: str = "mse",
+        exploration_fraction: float = 0.0,
+        exploration_initial_eps: float = 0.0,
+        exploration_final_eps: float = 0.0,
         replay_buffer_class: type[MultiAgentReplayBuffer] | None = None,
         replay_buffer_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
@@ -120,6 +128,13 @@ class MADDPG(OffPolicyAlgorithm):
             raise ValueError("MADDPG needs an environment: MADDPG(env) or MADDPG('MlpPolicy', env)")
         if critic_loss not in CRITIC_LOSSES:
             raise ValueError(f"critic_loss must be one of {', '.join(map(repr, CRITIC_LOSSES))}, got {critic_loss!r}")
+        for name, value in (
+            ("exploration_fraction", exploration_fraction),
+            ("exploration_initial_eps", exploration_initial_eps),
+            ("exploration_final_eps", exploration_final_eps),
+        ):
+            if not (isinstance(value, (int, float)) and not isinstance(value, bool) and 0.0 <= value <= 1.0):
+                raise ValueError(f"{name} must be a number in [0, 1], got {value!r}")
         if not isinstance(n_sub_policies, int) or n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be an integer >= 1, got {n_sub_policies!r}")
         super().__init__(
@@ -151,6 +166,10 @@ class MADDPG(OffPolicyAlgorithm):
         self.shared_reward = shared_reward
         self.max_grad_norm = max_grad_norm
         self.critic_loss = critic_loss
+        self.exploration_fraction = exploration_fraction
+        self.exploration_initial_eps = exploration_initial_eps
+        self.exploration_final_eps = exploration_final_eps
+        self.exploration_rate = exploration_initial_eps
         self.agent_layout: AgentLayout | None = self._check_env(self.env) if self.env is not None else None
         # The sub-policy every agent runs in every env's current episode, [n_envs, n_agents]
         self._sub_policies: np.ndarray | None = None
@@ -190,6 +209,9 @@ class MADDPG(OffPolicyAlgorithm):
         self.replay_buffer_kwargs.setdefault("shared_reward", self.shared_reward)
         self.policy_kwargs.update(agent_layout=self.agent_layout, n_sub_policies=self.n_sub_policies)
         super()._setup_model()
+        self.exploration_schedule = LinearSchedule(
+            self.exploration_initial_eps, self.exploration_final_eps, self.exploration_fraction
+        )
         self._create_aliases()
         self.actor_batch_norm_stats = get_parameters_by_name(self.actor, ["running_"])
         self.actor_batch_norm_stats_target = get_parameters_by_name(self.actor_target, ["running_"])
@@ -229,7 +251,17 @@ class MADDPG(OffPolicyAlgorithm):
             obs = th.as_tensor(self._last_obs, device=self.device)  # type: ignore[arg-type]
             sub_policies = th.as_tensor(self._sub_policies, device=self.device)
             action = self.policy.explore(obs, sub_policies, self.noise_std).cpu().numpy()
+            if self.exploration_rate > 0:  # no draws otherwise: runs without it stay as they were
+                assert self.agent_layout is not None
+                n_actions = np.array(self.agent_layout.n_actions)
+                random = (np.random.random_sample(action.shape) * n_actions).astype(action.dtype)
+                action = np.where(np.random.random_sample(action.shape) < self.exploration_rate, random, action)
         return action, np.concatenate([action, self._sub_policies], axis=1)
+
+    def _on_step(self) -> None:
+        """Update the random-action probability after every rollout step (as SB3's DQN)."""
+        self.exploration_rate = self.exploration_schedule(self._current_progress_remaining)
+        self.logger.record("rollout/exploration_rate", self.exploration_rate)
 
     def _store_transition(
         self,

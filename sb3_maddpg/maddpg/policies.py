@@ -14,6 +14,8 @@ from torch import nn
 from sb3_maddpg.common.agent_layout import AgentLayout
 from sb3_maddpg.common.torch_layers import StackedBatchNorm, StackedLinear, stacked_mlp
 
+CRITIC_INPUTS = ("joint", "neighbours")
+
 
 def gumbel_noise(like: th.Tensor) -> th.Tensor:
     """Standard Gumbel noise of the shape of ``like``: argmax(logits + noise) samples softmax(logits).
@@ -118,16 +120,38 @@ class MultiAgentCritic(nn.Module):
     ``W [x, a_buf] + W_{a_i} (mu_i - a_buf_i)``. With a shared critic one update thus costs O(N)
     instead of O(N^2) (the N separate critics still read N-agent inputs each).
 
-    :param agent_layout: the agents' observation slices and action counts
+    With ``inputs="neighbours"`` critic i reads only its own and its neighbours' observations and
+    actions (``agent_layout.neighbours``; for traffic, the lights it feeds or is fed by): its first
+    layer's weights on the other inputs are held at zero by a fixed mask, which keeps the stacked
+    batched layout and the correction above.
+
+    :param agent_layout: the agents' observation slices and action counts (and neighbours)
     :param net_arch: hidden layer sizes (at least one)
     :param activation_fn: activation of the hidden layers
     :param shared: one critic for all agents, with an agent-id input
+    :param inputs: ``"joint"`` (every agent's observation and action, the paper's) or ``"neighbours"``
     """
 
-    def __init__(self, agent_layout: AgentLayout, net_arch: list[int], activation_fn: type[nn.Module], shared: bool) -> None:
+    def __init__(
+        self,
+        agent_layout: AgentLayout,
+        net_arch: list[int],
+        activation_fn: type[nn.Module],
+        shared: bool,
+        inputs: str = "joint",
+    ) -> None:
         super().__init__()
         if not net_arch:
             raise ValueError("the critic needs at least one hidden layer (net_arch)")
+        if inputs not in CRITIC_INPUTS:
+            raise ValueError(f"critic_input={inputs!r} is unknown: use one of {', '.join(CRITIC_INPUTS)}")
+        if inputs == "neighbours" and shared:
+            raise ValueError("critic_input='neighbours' needs one critic per agent: it cannot go with share_critic=True")
+        if inputs == "neighbours" and agent_layout.neighbours is None:
+            raise ValueError(
+                "critic_input='neighbours' needs an env whose agent layout lists each agent's neighbours "
+                "(sb3_maddpg.make_env's do): use critic_input='joint' on this env"
+            )
         n_agents = agent_layout.n_agents
         self.n_agents, self.shared = n_agents, shared
         n_actions = th.tensor(agent_layout.n_actions)
@@ -146,6 +170,17 @@ class MultiAgentCritic(nn.Module):
             "net_of_agent", th.zeros(n_agents, dtype=th.long) if shared else th.arange(n_agents), persistent=False
         )
         fan_in = [in_features + (n_agents if shared else 0)] * n_nets
+        mask = None
+        if inputs == "neighbours":
+            mask = th.zeros(n_agents, in_features, dtype=th.bool)
+            ends = th.cumsum(n_actions, 0)
+            for i, near in enumerate(agent_layout.neighbours or ()):
+                for j in (i, *near):
+                    mask[i, agent_layout.obs_slices[j]] = True
+                    mask[i, agent_layout.obs_dim + int(self.action_offsets[j]) : agent_layout.obs_dim + int(ends[j])] = True
+            fan_in = mask.sum(1).tolist()
+        # [n_agents, in_features, 1] or None; rebuilt from the layout when a model loads
+        self.register_buffer("input_mask", None if mask is None else mask.unsqueeze(-1).float(), persistent=False)
         self.input_layer = StackedLinear(n_nets, in_features, net_arch[0], fan_in=fan_in)
         if shared:
             self.agent_id = nn.Parameter(th.empty(1, n_agents, net_arch[0]).uniform_(-1, 1) / fan_in[0] ** 0.5)
@@ -167,7 +202,8 @@ class MultiAgentCritic(nn.Module):
         x = th.cat([obs, joint_actions], dim=1)
         if self.shared:
             return (x @ self.input_layer.weight[0] + self.input_layer.bias[0]).unsqueeze(0) + self.agent_id[0].unsqueeze(1)
-        return th.einsum("bd,ndh->nbh", x, self.input_layer.weight) + self.input_layer.bias
+        weight = self.input_layer.weight if self.input_mask is None else self.input_layer.weight * self.input_mask
+        return th.einsum("bd,ndh->nbh", x, weight) + self.input_layer.bias
 
     def forward(self, obs: th.Tensor, joint_actions: th.Tensor) -> th.Tensor:
         """Q-values of every agent.
@@ -205,6 +241,8 @@ class MADDPGPolicy(BasePolicy):
         ``[64, 64]`` by default (Table 1)
     :param activation_fn: activation of the hidden layers (leaky ReLU in the paper)
     :param share_critic: one critic with an agent-id input for all agents instead of one per agent
+    :param critic_input: what each critic reads: ``"joint"`` (every agent's observation and action,
+        the paper's) or ``"neighbours"`` (its own and its neighbours', from the env's agent layout)
     :param optimizer_class: optimizer of actors and critics (one over all stacked agents,
         element-wise equivalent to one per agent for Adam)
     :param optimizer_kwargs: optimizer keyword arguments, e.g. ``dict(weight_decay=...)`` (Table 1: 0)
@@ -225,6 +263,7 @@ class MADDPGPolicy(BasePolicy):
         net_arch: list[int] | dict[str, list[int]] | None = None,
         activation_fn: type[nn.Module] = nn.LeakyReLU,
         share_critic: bool = False,
+        critic_input: str = "joint",
         optimizer_class: type[th.optim.Optimizer] = th.optim.Adam,
         optimizer_kwargs: dict[str, Any] | None = None,
     ) -> None:
@@ -247,6 +286,7 @@ class MADDPGPolicy(BasePolicy):
             self.actor_arch = self.critic_arch = self.net_arch
         self.activation_fn = activation_fn
         self.share_critic = share_critic
+        self.critic_input = critic_input
         # The sub-policy each agent executes in predict(); MADDPG's rollouts pass their own per episode
         self.sub_policies = th.zeros(agent_layout.n_agents, dtype=th.long)
         self._build(lr_schedule)
@@ -270,7 +310,9 @@ class MADDPGPolicy(BasePolicy):
 
     def make_critic(self) -> MultiAgentCritic:
         """Build the (stacked or shared) centralized critics."""
-        return MultiAgentCritic(self.agent_layout, self.critic_arch, self.activation_fn, self.share_critic).to(self.device)
+        return MultiAgentCritic(
+            self.agent_layout, self.critic_arch, self.activation_fn, self.share_critic, self.critic_input
+        ).to(self.device)
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         return dict(
@@ -282,6 +324,7 @@ class MADDPGPolicy(BasePolicy):
             net_arch=self.net_arch,
             activation_fn=self.activation_fn,
             share_critic=self.share_critic,
+            critic_input=self.critic_input,
             optimizer_class=self.optimizer_class,
             optimizer_kwargs=self.optimizer_kwargs,
         )

@@ -1,0 +1,197 @@
+"""Model selection on held-out traffic: the YAML key ``validation`` and ``best_model.zip``.
+
+Like SB3's ``EvalCallback`` (and rl-zoo's ``best_model.zip``), but scored by what the comparison
+reports, the average delay (``delay_mean``, s/veh), on SUMO seeds kept apart from the training
+and evaluation seeds. An entry such as ::
+
+    validation:
+      seeds: [1000, 1001]  # SUMO seeds of the validation episodes
+      start: 3600          # first validation after this many network decisions
+      every: 360           # and then every this many (validations run when an episode ends)
+
+makes ``sb3-maddpg train`` play the current policy deterministically on each seed, append a row to
+``validation.csv`` (``timesteps, delay_mean, delay_<seed>..., best``) and keep the policy of the
+lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy). ``sb3-maddpg
+compare --load-best`` evaluates the ``best_model.zip`` of the runs that have one.
+
+A validation episode runs in the training process: through traci while the training's own
+simulation holds this process's libsumo, else through libsumo (both give the same traffic). It
+leaves the training's random generators as they were, so a run with validation trains exactly as
+one without.
+"""
+
+from __future__ import annotations
+
+import csv
+import difflib
+import os
+import shutil
+import tempfile
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+
+from sb3_maddpg.checkpoint import random_state, set_random_state
+from sb3_maddpg.common.utils import write_atomic
+from sb3_maddpg.config import ConfigError
+
+BEST_MODEL = "best_model.zip"
+CSV = "validation.csv"
+FILES = (CSV, BEST_MODEL)  # what a run keeps in its checkpoints
+FIELDS = ("seeds", "start", "every")
+
+
+@dataclass(frozen=True)
+class ValidationSettings:
+    """When and on which traffic to validate (the ``validation`` entry of a hyperparameter file).
+
+    :param seeds: SUMO seeds of the validation episodes (one episode each)
+    :param start: network decisions before the first validation
+    :param every: network decisions between validations (validations wait for an episode's end)
+    """
+
+    seeds: tuple[int, ...]
+    start: int = 0
+    every: int = 1
+
+    @classmethod
+    def from_config(cls, value: Mapping[str, Any], where: str) -> ValidationSettings:
+        """Check and read a ``validation`` entry; a ConfigError names what is wrong.
+
+        :param value: the entry (``seeds``, optional ``start`` and ``every``)
+        :param where: the file and key, for the message
+        """
+        if not isinstance(value, Mapping):
+            raise ConfigError(f"{where}: validation must be a dictionary with seeds (and start, every), got {value!r}")
+        for key in value:
+            if key not in FIELDS:
+                close = difflib.get_close_matches(str(key), FIELDS, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else f"; use {', '.join(FIELDS)}"
+                raise ConfigError(f"{where}: unknown key {key!r} in validation{hint}")
+        seeds = value.get("seeds")
+        if not isinstance(seeds, list) or not seeds or not all(_is_count(s) for s in seeds):
+            raise ConfigError(f"{where}: validation.seeds must be a list of integer SUMO seeds >= 0, got {seeds!r}")
+        if len(set(seeds)) != len(seeds):
+            raise ConfigError(f"{where}: validation.seeds repeats a seed: {seeds!r}")
+        start, every = value.get("start", 0), value.get("every", 1)
+        if not _is_count(start):
+            raise ConfigError(f"{where}: validation.start must be an integer >= 0 (network decisions), got {start!r}")
+        if not _is_count(every) or every < 1:
+            raise ConfigError(f"{where}: validation.every must be an integer >= 1 (network decisions), got {every!r}")
+        return cls(tuple(int(s) for s in seeds), int(start), int(every))
+
+
+def _is_count(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+
+def read_rows(path: Path) -> list[dict[str, str]]:
+    """The rows of a ``validation.csv`` (none if it does not exist).
+
+    :param path: the CSV
+    """
+    if not path.is_file():
+        return []
+    with path.open(newline="") as file:
+        return list(csv.DictReader(file))
+
+
+class ValidationCallback(BaseCallback):
+    """Validates the policy on held-out SUMO seeds and keeps the best one as ``best_model.zip``.
+
+    A resumed run reads back ``validation.csv`` (restored with the checkpoint) and goes on from its
+    best score; a new run starts without one (:func:`sb3_maddpg.training.train` removes an earlier
+    run's files).
+
+    :param settings: when and on which seeds
+    :param out_dir: the run's folder (its ``config.yml`` must exist: the validation reads the env settings from it)
+    :param scenario: the catalogue scenario
+    :param env_kwargs: the training's env settings
+    :param steps_per_decision: SB3 timesteps per network decision (one per agent for the shared baselines)
+    """
+
+    def __init__(
+        self,
+        settings: ValidationSettings,
+        out_dir: Path,
+        scenario: str,
+        env_kwargs: Mapping[str, Any],
+        steps_per_decision: int = 1,
+    ) -> None:
+        super().__init__()
+        self.settings = settings
+        self.out_dir = out_dir
+        self.scenario = scenario
+        self.env_kwargs = dict(env_kwargs)
+        self.steps_per_decision = steps_per_decision
+        self.best_delay = np.inf
+        self._next = settings.start
+
+    @property
+    def csv_path(self) -> Path:
+        """The run's ``validation.csv``."""
+        return self.out_dir / CSV
+
+    def _decisions(self) -> int:
+        return self.model.num_timesteps // self.steps_per_decision
+
+    def _init_callback(self) -> None:
+        rows = read_rows(self.csv_path)
+        if rows:  # a resumed run
+            self.best_delay = min(float(row["delay_mean"]) for row in rows)
+            self._next = max(self.settings.start, int(rows[-1]["timesteps"]) + self.settings.every)
+
+    def _on_step(self) -> bool:
+        if self._decisions() >= self._next and any(self.locals.get("dones", ())):
+            self.validate()
+        return True
+
+    def validate(self) -> float:
+        """Play the current policy on every validation seed, log it, keep it if it is the best; return its mean delay."""
+        from sb3_maddpg.envs.sumo import libsumo_in_use
+        from sb3_maddpg.evaluation.runner import evaluate
+
+        decisions = self._decisions()
+        kwargs = {**self.env_kwargs, "backend": "traci" if libsumo_in_use() else "libsumo"}
+        # Loading the candidate re-seeds the global generators (SB3's load calls set_random_seed):
+        # the training gets its own states back after the validation.
+        generators = random_state(self.model)
+        # Saved beside a copy of config.yml, the candidate loads as `evaluate` loads any trained model.
+        with tempfile.TemporaryDirectory(prefix=".validation-", dir=self.out_dir) as tmp:
+            candidate = Path(tmp) / "model.zip"
+            self.model.save(candidate)
+            shutil.copyfile(self.out_dir / "config.yml", Path(tmp) / "config.yml")
+            delays = [
+                evaluate(str(candidate), self.scenario, seed=s, env_kwargs=kwargs)["delay_mean"] for s in self.settings.seeds
+            ]
+            delay = float(np.mean(delays))
+            best = bool(delay < self.best_delay)
+            if best:
+                self.best_delay = delay
+                os.replace(candidate, self.out_dir / BEST_MODEL)  # same folder: atomic
+        set_random_state(self.model, generators)
+        self._append(decisions, delay, delays, best)
+        self.logger.record("validation/delay_mean", delay)
+        self.logger.record("validation/best_delay_mean", self.best_delay)
+        if self.verbose:
+            print(f"validation at {decisions} decisions: {delay:.2f} s/veh (best {self.best_delay:.2f})")
+        self._next = decisions + self.settings.every
+        return delay
+
+    def _append(self, decisions: int, delay: float, delays: Sequence[float], best: bool) -> None:
+        rows = read_rows(self.csv_path)
+        header = ["timesteps", "delay_mean", *(f"delay_{s}" for s in self.settings.seeds), "best"]
+        row = [decisions, f"{delay:.6g}", *(f"{d:.6g}" for d in delays), int(best)]
+
+        def write(path: Path) -> None:
+            with path.open("w", newline="") as file:
+                writer = csv.writer(file)
+                writer.writerow(header)
+                writer.writerows([old[k] for k in header] for old in rows)
+                writer.writerow(row)
+
+        write_atomic(self.csv_path, write)  # a kill mid-write keeps the previous rows

@@ -1,0 +1,172 @@
+"""Model selection on held-out seeds (`validation` key): validation.csv, best_model.zip, resume, compare --load-best."""
+
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+import torch as th
+import yaml
+
+from sb3_maddpg import checkpoint
+from sb3_maddpg import compare as cmp
+from sb3_maddpg import config as cfg
+from sb3_maddpg.evaluation import evaluate
+from sb3_maddpg.maddpg import MADDPG
+from sb3_maddpg.training import train
+
+pytestmark = pytest.mark.usefixtures("no_sumo_left")
+
+EPISODE = 30  # decisions per tiny episode (resco preset)
+FAST = {"learning_starts": 32, "batch_size": 32, "buffer_size": 2000, "env_kwargs": {"preset": "resco"}}
+VALIDATION = {"seeds": [100, 101], "start": 2 * EPISODE, "every": EPISODE}
+TOTAL = 6 * EPISODE
+
+
+def config_file(tmp_path: Path, name: str, **entry) -> Path:
+    path = tmp_path / f"{name}.yml"
+    path.write_text(yaml.safe_dump({"tiny": {**FAST, **entry}}))
+    return path
+
+
+def rows(path: Path) -> list[dict[str, str]]:
+    with path.open(newline="") as file:
+        return list(csv.DictReader(file))
+
+
+def without_time(curve: list[dict[str, str]]) -> list[dict[str, str]]:
+    return [{k: v for k, v in row.items() if k != "time_s"} for row in curve]
+
+
+def weights(path: Path) -> dict[str, th.Tensor]:
+    return MADDPG.load(path, device="cpu").policy.state_dict()
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    """The same MADDPG run on tiny with validation and without."""
+    tmp = tmp_path_factory.mktemp("validation")
+    threads = th.get_num_threads()
+    th.set_num_threads(1)
+    try:
+        validated = config_file(tmp, "validated", validation=VALIDATION)
+        train("maddpg", "tiny", tmp / "validated", config_file=validated, timesteps=TOTAL, seed=3, progress_bar=False)
+        plain = config_file(tmp, "plain")
+        train("maddpg", "tiny", tmp / "plain", config_file=plain, timesteps=TOTAL, seed=3, progress_bar=False)
+    finally:
+        th.set_num_threads(threads)
+    return tmp / "validated", tmp / "plain"
+
+
+def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, Path]) -> None:
+    validated, _ = runs
+    table = rows(validated / "validation.csv")
+    assert [int(r["timesteps"]) for r in table] == list(range(2 * EPISODE, TOTAL + 1, EPISODE))
+    delays = [float(r["delay_mean"]) for r in table]
+    for r in table:
+        assert float(r["delay_mean"]) == pytest.approx((float(r["delay_100"]) + float(r["delay_101"])) / 2, rel=1e-5)
+    # A row is flagged best when it beats every earlier one; best_model.zip is the last flagged row's policy.
+    flags = [int(r["best"]) for r in table]
+    assert flags == [int(d < min(delays[:i], default=float("inf"))) for i, d in enumerate(delays)]
+    best = max(i for i, f in enumerate(flags) if f)
+    # Played again here (libsumo; the validation ran through traci beside the training's libsumo),
+    # best_model.zip scores exactly what its row recorded.
+    for seed in (100, 101):
+        again = evaluate(str(validated / "best_model.zip"), "tiny", seed=seed)["delay_mean"]
+        assert again == pytest.approx(float(table[best][f"delay_{seed}"]), rel=1e-5)
+    assert (validated / "model.zip").is_file()
+
+
+def test_validation_changes_nothing_in_the_training(runs: tuple[Path, Path]) -> None:
+    validated, plain = runs
+    assert without_time(rows(validated / "learning_curve.csv")) == without_time(rows(plain / "learning_curve.csv"))
+    reference = weights(plain / "model.zip")
+    for name, value in weights(validated / "model.zip").items():
+        assert th.equal(value, reference[name]), name
+    assert not (plain / "best_model.zip").exists() and not (plain / "validation.csv").exists()
+
+
+@pytest.mark.parametrize(
+    ("validation", "match"),
+    [
+        ({"start": 10}, r"validation.seeds must be a list of integer SUMO seeds"),
+        ({"seeds": 7}, r"validation.seeds must be a list"),
+        ({"seeds": [1, -2]}, r"validation.seeds must be a list of integer SUMO seeds >= 0"),
+        ({"seeds": [1, 1]}, r"validation.seeds repeats a seed"),
+        ({"seeds": [1], "seed": [2]}, r"unknown key 'seed' in validation; did you mean 'seeds'\?"),
+        ({"seeds": [1], "every": 0}, r"validation.every must be an integer >= 1"),
+        ({"seeds": [1], "start": 1.5}, r"validation.start must be an integer >= 0"),
+        ([1, 2], r"validation must be dict"),
+    ],
+)
+def test_bad_validation_entries_are_named(validation: object, match: str) -> None:
+    with pytest.raises(cfg.ConfigError, match=match):
+        cfg.resolve({"tiny": {"validation": validation}}, "tiny", MADDPG)
+
+
+@pytest.fixture
+def one_thread() -> Iterator[None]:
+    threads = th.get_num_threads()
+    th.set_num_threads(1)
+    yield
+    th.set_num_threads(threads)
+
+
+class Interrupted(Exception):
+    """Stands for a kill right after a checkpoint was written."""
+
+
+def test_resumed_run_restores_its_validation_history(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, one_thread: None
+) -> None:
+    """What the killed run validated after its last checkpoint is dropped; the resumed run ends as an uninterrupted one."""
+    conf = config_file(tmp_path, "validated", validation={**VALIDATION, "start": EPISODE})
+    out = tmp_path / "run"
+    save = checkpoint.save_checkpoint
+    calls = []
+
+    def save_once_then_stop(*args, **kwargs):
+        if calls:
+            raise Interrupted
+        calls.append(save(*args, **kwargs))
+
+    with monkeypatch.context() as patch:
+        patch.setattr(checkpoint, "save_checkpoint", save_once_then_stop)
+        with pytest.raises(Interrupted):
+            train("maddpg", "tiny", out, config_file=conf, timesteps=TOTAL, checkpoint_every=2 * EPISODE, progress_bar=False)
+    # Killed at the second checkpoint (4 episodes): validations at 30 and 60 are in the first one, 90 and 120 were after it.
+    assert [int(r["timesteps"]) for r in rows(out / "validation.csv")] == [30, 60, 90, 120]
+    assert sorted(p.name for p in calls[0].iterdir()) == sorted(
+        [*checkpoint.FILES, "best_model.zip", "manifest.json", "validation.csv"]
+    )
+    (out / "best_model.zip").write_bytes(b"PK\x03\x04 a policy of the lost episodes")
+
+    train("maddpg", "tiny", out, resume=True, progress_bar=False)
+    ref = tmp_path / "ref"
+    train("maddpg", "tiny", ref, config_file=conf, timesteps=TOTAL, progress_bar=False)
+    assert rows(out / "validation.csv") == rows(ref / "validation.csv")
+    reference = weights(ref / "best_model.zip")
+    for name, value in weights(out / "best_model.zip").items():
+        assert th.equal(value, reference[name]), name
+
+
+def test_compare_load_best_evaluates_best_models_where_runs_have_them(tmp_path: Path, runs: tuple[Path, Path]) -> None:
+    """--load-best plays best_model.zip where it exists (re-evaluating), model.zip elsewhere (reused)."""
+    out = tmp_path / "compare"
+    cmp.compare("tiny", ["fixed", "maddpg"], out, seeds=[0, 1], timesteps=60, progress=False)
+    evals = out / "evals" / "maddpg"
+    before = {s: (evals / f"seed{s}.json").stat().st_mtime_ns for s in (0, 1)}
+    shutil.copyfile(runs[0] / "best_model.zip", out / "models" / "maddpg" / "seed0" / "best_model.zip")
+
+    result = cmp.compare("tiny", ["fixed", "maddpg"], out, seeds=[0, 1], timesteps=60, load_best=True, progress=False)
+    assert result["settings"]["load_best"] is True
+    seed0 = evaluate(str(runs[0] / "best_model.zip"), "tiny", seed=0)
+    played = {s: json.loads((evals / f"seed{s}.json").read_text()) for s in (0, 1)}
+    assert played[0]["model"].endswith("seed0/best_model.zip")
+    assert played[0]["delay_mean"] == pytest.approx(seed0["delay_mean"])
+    assert played[1]["model"].endswith("seed1/model.zip")
+    assert (evals / "seed1.json").stat().st_mtime_ns == before[1]  # reused: the same model file

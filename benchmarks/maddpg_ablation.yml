@@ -67,3 +67,15 @@ lr-decay-explore-neighbours:  # lr-decay-explore with neighbourhood critics
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.0
   policy_kwargs: "dict(critic_input='neighbours')"
+
+lr-decay-explore-neighbours-60ep:  # lr-decay-explore-neighbours over 60 episodes, validating every second episode of the second half
+  n_timesteps: 21600
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 10800
+    every: 720

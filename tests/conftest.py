@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import pytest
 import sumo
+import torch as th
 
 from sb3_maddpg.envs import JointTrafficEnv, TrafficSignalEnv, make_env, make_parallel_env
 from sb3_maddpg.envs import sumo as sumo_module
@@ -168,3 +169,16 @@ def tiny_env() -> Iterator[JointTrafficEnv]:
     env = make_env("tiny")
     yield env
     env.close()
+
+
+@pytest.fixture
+def one_thread() -> Iterator[None]:
+    """Torch on one thread, as the training subprocesses (OMP_NUM_THREADS=1): the same float results."""
+    threads = th.get_num_threads()
+    th.set_num_threads(1)
+    yield
+    th.set_num_threads(threads)
+
+
+class Interrupted(Exception):
+    """Stands for a kill right after a checkpoint was written."""

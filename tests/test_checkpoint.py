@@ -9,12 +9,12 @@ import signal
 import subprocess
 import sys
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 import torch as th
 import yaml
+from conftest import Interrupted
 
 from sb3_maddpg import checkpoint
 from sb3_maddpg.cli import main
@@ -34,19 +34,6 @@ def conf(tmp_path: Path) -> Path:
     path = tmp_path / "fast.yml"
     path.write_text(yaml.safe_dump({"tiny": CONFIG}))
     return path
-
-
-@pytest.fixture
-def one_thread() -> Iterator[None]:
-    """Torch on one thread, as the training subprocesses (OMP_NUM_THREADS=1): the same float results."""
-    threads = th.get_num_threads()
-    th.set_num_threads(1)
-    yield
-    th.set_num_threads(threads)
-
-
-class Interrupted(Exception):
-    """Stands for a kill right after a checkpoint was written."""
 
 
 def interrupted_run(

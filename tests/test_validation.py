@@ -5,12 +5,12 @@ from __future__ import annotations
 import csv
 import json
 import shutil
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 import torch as th
 import yaml
+from conftest import Interrupted
 
 from sb3_maddpg import checkpoint
 from sb3_maddpg import compare as cmp
@@ -106,18 +106,6 @@ def test_validation_changes_nothing_in_the_training(runs: tuple[Path, Path]) -> 
 def test_bad_validation_entries_are_named(validation: object, match: str) -> None:
     with pytest.raises(cfg.ConfigError, match=match):
         cfg.resolve({"tiny": {"validation": validation}}, "tiny", MADDPG)
-
-
-@pytest.fixture
-def one_thread() -> Iterator[None]:
-    threads = th.get_num_threads()
-    th.set_num_threads(1)
-    yield
-    th.set_num_threads(threads)
-
-
-class Interrupted(Exception):
-    """Stands for a kill right after a checkpoint was written."""
 
 
 def test_resumed_run_restores_its_validation_history(

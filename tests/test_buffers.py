@@ -1,7 +1,10 @@
 """The multi-agent replay buffer: per-agent rewards, sub-policy tags, several envs."""
 
+import pickle
+
 import numpy as np
 import pytest
+import torch as th
 from gymnasium import spaces
 
 from sb3_maddpg.common.buffers import MultiAgentReplayBuffer
@@ -63,3 +66,28 @@ def test_bad_inputs():
         buffer.add(obs, obs, np.zeros((1, 2)), np.zeros(1), np.zeros(1), [{"agent_rewards": np.zeros(3)}])
     with pytest.raises(ValueError, match="expected 2 actions"):
         buffer.add(obs, obs, np.zeros((1, 3)), np.zeros(1), np.zeros(1), [{"agent_rewards": np.zeros(2)}])
+
+
+@pytest.mark.parametrize("optimize", [False, True])
+@pytest.mark.parametrize("steps", [0, 40, 1200])
+def test_pickle_keeps_the_filled_rows_and_restores_the_buffer(optimize, steps):
+    """save_replay_buffer and checkpoints pickle the buffer: a partly filled one saves only its rows."""
+    kwargs = dict(optimize_memory_usage=True, handle_timeout_termination=False) if optimize else {}
+    buffer = MultiAgentReplayBuffer(1000, OBS, ACT, device="cpu", n_envs=2, **kwargs)
+    for step in range(steps):
+        _add(buffer, step, n_envs=2)
+    copy = pickle.loads(pickle.dumps(buffer))
+    for name in MultiAgentReplayBuffer.PER_STEP:
+        if getattr(buffer, name, None) is not None:  # optimize_memory_usage keeps no next_observations
+            assert np.array_equal(getattr(copy, name), getattr(buffer, name)), name
+    assert (copy.pos, copy.full) == (buffer.pos, buffer.full)
+    full_size = len(pickle.dumps({n: getattr(buffer, n, None) for n in MultiAgentReplayBuffer.PER_STEP}))
+    assert (len(pickle.dumps(buffer)) < full_size / 5) == (steps < 1000)  # 40 rows: 4%; 1200 steps fill it
+    if steps:
+        np.random.seed(0)
+        expected = buffer.sample(16)
+        np.random.seed(0)
+        for mine, theirs in zip(copy.sample(16), expected):
+            assert th.equal(mine, theirs)
+    _add(copy, steps, n_envs=2)  # and it goes on filling
+    assert copy.pos == (steps + 1) % 1000

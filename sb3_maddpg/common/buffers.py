@@ -54,6 +54,32 @@ class MultiAgentReplayBuffer(ReplayBuffer):
 
     agent_rewards: np.ndarray
     sub_policies: np.ndarray
+    # Arrays with one row per stored step (SB3's and ours)
+    PER_STEP = ("observations", "next_observations", "actions", "rewards", "dones", "timeouts")
+    PER_STEP += ("agent_rewards", "sub_policies")
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickle (``save_replay_buffer``, checkpoints) only the rows filled so far: a buffer a tenth full saves a tenth."""
+        state = self.__dict__.copy()
+        if not self.full:
+            # One row more than pos: with optimize_memory_usage the last next observation lies there.
+            rows = min(self.pos + 1, self.buffer_size)
+            for name in self.PER_STEP:
+                if isinstance(state.get(name), np.ndarray):
+                    state[name] = state[name][:rows]
+            state["_stored_rows"] = rows
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        rows = state.pop("_stored_rows", None)
+        self.__dict__.update(state)
+        if rows is not None:  # back to the full allocation, the unfilled rows zero as a new buffer's
+            for name in self.PER_STEP:
+                stored = getattr(self, name, None)
+                if isinstance(stored, np.ndarray):
+                    whole = np.zeros((self.buffer_size, *stored.shape[1:]), dtype=stored.dtype)
+                    whole[:rows] = stored
+                    setattr(self, name, whole)
 
     def __init__(
         self,

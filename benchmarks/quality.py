@@ -32,6 +32,7 @@ from sb3_maddpg import make_env
 from sb3_maddpg.baselines.joint_dqn import MAX_JOINT_ACTIONS
 from sb3_maddpg.compare import compare, format_cell
 from sb3_maddpg.evaluation.pretrained import export_pretrained
+from sb3_maddpg.validation import validation_seconds
 
 # RESCO's repository numbers (DESIGN.md "Reference numbers"); average delay in s/veh.
 RESCO = {
@@ -45,7 +46,10 @@ CONTROLLERS = ("fixed", "max-pressure", "dqn", "idqn", "ddpg", "maddpg")
 
 
 def joint_dqn_fits(scenario: str) -> bool:
-    """Whether the centralized DQN's joint action (the product of the lights' phase counts) is within its limit."""
+    """Whether the centralized DQN's joint action (the product of the lights' phase counts) is within its limit.
+
+    :param scenario: the catalogue scenario
+    """
     env = make_env(scenario)
     try:
         return int(np.prod(env.action_space.nvec, dtype=object)) <= MAX_JOINT_ACTIONS
@@ -54,12 +58,16 @@ def joint_dqn_fits(scenario: str) -> bool:
 
 
 def training_minutes(out: Path, algo: str) -> list[float]:
-    """Wall-clock training time of each seed of a learner, from its learning curve's last row."""
+    """Wall-clock training time of each seed of a learner (validation episodes excluded), from its run's files.
+
+    :param out: the scenario's compare folder
+    :param algo: the learner
+    """
     minutes = []
     for curve in sorted((out / "models" / algo).glob("seed*/learning_curve.csv")):
         rows = list(csv.DictReader(curve.open()))
         if rows:
-            minutes.append(float(rows[-1]["time_s"]) / 60)
+            minutes.append((float(rows[-1]["time_s"]) - validation_seconds(curve.parent)) / 60)
     return minutes
 
 
@@ -79,13 +87,18 @@ def verdict(scenario: str, rows: dict[str, dict]) -> str:
 
 
 def export(out: Path, scenario: str, seeds: list[int]) -> Path:
-    """Ship the actors of the MADDPG models the compare evaluated, with the delay each seed measured."""
+    """Ship the actors of the MADDPG models the compare evaluated, with the delay each seed measured.
+
+    :param out: the scenario's compare folder
+    :param scenario: the catalogue scenario
+    :param seeds: the training seeds to ship
+    """
     evals = {s: out / "evals" / "maddpg" / f"seed{s}.json" for s in seeds}
-    missing = [s for s in seeds if not evals[s].is_file()]
+    played = {s: json.loads(path.read_text()) for s, path in evals.items() if path.is_file()}
+    models = {s: out / "models" / "maddpg" / f"seed{s}" / Path(p["model"]).name for s, p in played.items()}
+    missing = [s for s in seeds if s not in models or not models[s].is_file()]
     if missing:
         raise SystemExit(f"cannot export {scenario}: MADDPG seed(s) {missing} have no model or evaluation (diverged?)")
-    played = {s: json.loads(evals[s].read_text()) for s in seeds}
-    models = {s: Path(played[s]["model"]) for s in seeds}
     files = sorted({m.name for m in models.values()})
     seeds_text, played_files = ", ".join(map(str, seeds)), " or ".join(files)
     return export_pretrained(

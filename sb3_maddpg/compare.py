@@ -92,7 +92,12 @@ class Layout:
         return self.run_dir(algo, seed) / "model.zip"
 
     def policy(self, algo: str, seed: int, load_best: bool) -> Path:
-        """The model to evaluate: the run's ``best_model.zip`` with ``load_best`` where it validated, else ``model.zip``."""
+        """The model to evaluate: the run's ``best_model.zip`` with ``load_best`` where it validated, else ``model.zip``.
+
+        :param algo: the learner
+        :param seed: its training seed
+        :param load_best: prefer the validated best model
+        """
         best = self.run_dir(algo, seed) / BEST_MODEL
         return best if load_best and best.is_file() else self.model(algo, seed)
 
@@ -263,7 +268,7 @@ def evaluate_controller(layout: Layout, controller: str, settings: Mapping[str, 
     # the run (load_best switched), makes that evaluation stale.
     if path.is_file() and (model is None or path.stat().st_mtime >= model.stat().st_mtime):
         done = json.loads(path.read_text())
-        if model is None or done.get("model") == str(model):
+        if model is None or Path(done.get("model") or "").name == model.name:
             return done
     target = str(model) if model is not None else controller
     result = evaluate(target, settings["scenario"], seed=seed, env_kwargs=settings["env_kwargs"])
@@ -334,6 +339,18 @@ def table_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _models_played(layout: Layout, settings: Mapping[str, Any]) -> str:
+    """Which model file of each learner's runs was evaluated, as a sentence."""
+    best = {
+        algo: [seed for seed in settings["seeds"] if layout.policy(algo, seed, True).name == BEST_MODEL]
+        for algo in settings["learners"]
+    }
+    chosen = [f"{a} (seeds {', '.join(map(str, s))})" for a, s in best.items() if s]
+    if not settings.get("load_best") or not chosen:
+        return "Each learner is evaluated by its final model (model.zip). "
+    return f"Validated best models (best_model.zip) are evaluated for {'; '.join(chosen)}, final models for the rest. "
+
+
 def write_table(layout: Layout, rows: Sequence[Mapping[str, Any]], settings: Mapping[str, Any]) -> tuple[Path, Path]:
     """Write results.csv and results.md; return their paths.
 
@@ -353,7 +370,7 @@ def write_table(layout: Layout, rows: Sequence[Mapping[str, Any]], settings: Map
     md = (
         f"# Comparison on {settings['scenario']}\n\n"
         f"Mean ± std (sample) over seeds {seeds}. {rule[0].upper()}{rule[1:]}. "
-        f"Learners ({learners}) trained for {settings['timesteps']} timesteps each. "
+        f"Learners ({learners}) trained for {settings['timesteps']} timesteps each. {_models_played(layout, settings)}"
         f"Every controller runs under the same env settings: {env} ({settings['env_kwargs_source']}).\n\n"
         + table_markdown(rows)
         + "\naverage queue: halting vehicles per controlled incoming lane, over every second; average delay: "

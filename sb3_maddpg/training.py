@@ -40,6 +40,7 @@ from sb3_maddpg.common.utils import data_dir, write_text_atomic
 from sb3_maddpg.envs.joint_env import make_env
 from sb3_maddpg.validation import FILES as VALIDATION_FILES
 from sb3_maddpg.validation import ValidationCallback, ValidationSettings
+from sb3_maddpg.validation import remove_leftovers as remove_validation_leftovers
 
 
 @dataclass(frozen=True)
@@ -336,7 +337,8 @@ def train(
             )
     validation = hyperparams.get("validation")
     if validation is not None:
-        validation = ValidationSettings.from_config(validation, f"{config_file} [{config_key or scenario}]")
+        where = f"{config_file} [{config_key or scenario}]" if not resume else f"{out / 'config.yml'}"
+        validation = ValidationSettings.from_config(validation, where)
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
     env_kwargs, n_envs = hyperparams["env_kwargs"], hyperparams.get("n_envs", 1)
@@ -354,8 +356,7 @@ def train(
         if checkpoint is None:
             out.mkdir(parents=True, exist_ok=True)  # after the env: bad input leaves no empty run folder
             shutil.rmtree(checkpoints, ignore_errors=True)  # partial checkpoints an earlier run left
-            for name in VALIDATION_FILES:  # an earlier run's best model is not this run's
-                (out / name).unlink(missing_ok=True)
+            remove_validation_leftovers(out)  # an earlier run's best model is not this run's
             model = algo_class(
                 hyperparams.get("policy", "MlpPolicy"),
                 venv,
@@ -385,7 +386,7 @@ def train(
             checkpoint.restore_extras(out, VALIDATION_FILES)
             callbacks.append(RestoreRandomState(checkpoint.state))
         if validation is not None:
-            callbacks.append(ValidationCallback(validation, out, scenario, env_kwargs, per_decision))
+            callbacks.append(ValidationCallback(validation, out, scenario, env_kwargs, per_decision, verbose))
         if checkpoint_every is not None:
             extras = [out / name for name in VALIDATION_FILES]
             callbacks.append(CheckpointCallback(checkpoints, checkpoint_every, curve, extras))

@@ -10,7 +10,8 @@ and evaluation seeds. An entry such as ::
       every: 360           # and then every this many (validations run when an episode ends)
 
 makes ``sb3-maddpg train`` play the current policy deterministically on each seed, append a row to
-``validation.csv`` (``timesteps, delay_mean, delay_<seed>..., best``) and keep the policy of the
+``validation.csv`` (``timesteps, delay_mean, delay_<seed>..., seconds, best``; ``timesteps`` counts
+network decisions, as the learning curve does) and keep the policy of the
 lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy). ``sb3-maddpg
 compare --load-best`` evaluates the ``best_model.zip`` of the runs that have one.
 
@@ -27,6 +28,8 @@ import difflib
 import os
 import shutil
 import tempfile
+import time
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,10 +41,12 @@ from stable_baselines3.common.callbacks import BaseCallback
 from sb3_maddpg.checkpoint import random_state, set_random_state
 from sb3_maddpg.common.utils import write_atomic
 from sb3_maddpg.config import ConfigError
+from sb3_maddpg.envs.errors import SimulationError, SimulationWarning
 
 BEST_MODEL = "best_model.zip"
 CSV = "validation.csv"
 FILES = (CSV, BEST_MODEL)  # what a run keeps in its checkpoints
+TEMP_PREFIX = ".validation-"  # candidates being validated, inside the run's folder
 FIELDS = ("seeds", "start", "every")
 
 
@@ -76,7 +81,7 @@ class ValidationSettings:
         if not isinstance(seeds, list) or not seeds or not all(_is_count(s) for s in seeds):
             raise ConfigError(f"{where}: validation.seeds must be a list of integer SUMO seeds >= 0, got {seeds!r}")
         if len(set(seeds)) != len(seeds):
-            raise ConfigError(f"{where}: validation.seeds repeats a seed: {seeds!r}")
+            raise ConfigError(f"{where}: validation.seeds repeats a seed: {seeds!r}; list each seed once")
         start, every = value.get("start", 0), value.get("every", 1)
         if not _is_count(start):
             raise ConfigError(f"{where}: validation.start must be an integer >= 0 (network decisions), got {start!r}")
@@ -103,15 +108,20 @@ def read_rows(path: Path) -> list[dict[str, str]]:
 class ValidationCallback(BaseCallback):
     """Validates the policy on held-out SUMO seeds and keeps the best one as ``best_model.zip``.
 
-    A resumed run reads back ``validation.csv`` (restored with the checkpoint) and goes on from its
-    best score; a new run starts without one (:func:`sb3_maddpg.training.train` removes an earlier
-    run's files).
+    ``validation.csv`` has one row per validation: ``timesteps`` (network decisions so far, the
+    unit of the learning curve's column), ``delay_mean`` and ``delay_<seed>`` (s/veh, written in
+    full precision), ``seconds`` (the validation's wall-clock time, part of the learning curve's
+    ``time_s``) and ``best`` (1: this policy became ``best_model.zip``). A validation episode that
+    SUMO fails scores NaN, with a warning, and the training goes on. A resumed run reads the CSV
+    back (restored with the checkpoint) and goes on from its best score; a new run starts without
+    one (:func:`sb3_maddpg.training.train` removes an earlier run's files).
 
     :param settings: when and on which seeds
     :param out_dir: the run's folder (its ``config.yml`` must exist: the validation reads the env settings from it)
     :param scenario: the catalogue scenario
     :param env_kwargs: the training's env settings
     :param steps_per_decision: SB3 timesteps per network decision (one per agent for the shared baselines)
+    :param verbose: 1: print each validation's result
     """
 
     def __init__(
@@ -121,8 +131,9 @@ class ValidationCallback(BaseCallback):
         scenario: str,
         env_kwargs: Mapping[str, Any],
         steps_per_decision: int = 1,
+        verbose: int = 0,
     ) -> None:
-        super().__init__()
+        super().__init__(verbose)
         self.settings = settings
         self.out_dir = out_dir
         self.scenario = scenario
@@ -130,6 +141,7 @@ class ValidationCallback(BaseCallback):
         self.steps_per_decision = steps_per_decision
         self.best_delay = np.inf
         self._next = settings.start
+        self._last = -1  # decisions at the last validation
 
     @property
     def csv_path(self) -> Path:
@@ -142,56 +154,91 @@ class ValidationCallback(BaseCallback):
     def _init_callback(self) -> None:
         rows = read_rows(self.csv_path)
         if rows:  # a resumed run
-            self.best_delay = min(float(row["delay_mean"]) for row in rows)
-            self._next = max(self.settings.start, int(rows[-1]["timesteps"]) + self.settings.every)
+            delays = [float(row["delay_mean"]) for row in rows]
+            self.best_delay = float(np.nanmin(delays)) if not np.isnan(delays).all() else np.inf
+            self._last = int(rows[-1]["timesteps"])
+            self._next = max(self.settings.start, self._last + self.settings.every)
 
     def _on_step(self) -> bool:
         if self._decisions() >= self._next and any(self.locals.get("dones", ())):
             self.validate()
         return True
 
+    def _on_training_end(self) -> None:
+        # A run that stops between episode ends still scores its final policy.
+        decisions = self._decisions()
+        if decisions >= self.settings.start and decisions != self._last:
+            self.validate()
+
     def validate(self) -> float:
         """Play the current policy on every validation seed, log it, keep it if it is the best; return its mean delay."""
-        from sb3_maddpg.envs.sumo import libsumo_in_use
-        from sb3_maddpg.evaluation.runner import evaluate
-
+        start = time.monotonic()
         decisions = self._decisions()
-        kwargs = {**self.env_kwargs, "backend": "traci" if libsumo_in_use() else "libsumo"}
         # Loading the candidate re-seeds the global generators (SB3's load calls set_random_seed):
         # the training gets its own states back after the validation.
         generators = random_state(self.model)
-        # Saved beside a copy of config.yml, the candidate loads as `evaluate` loads any trained model.
-        with tempfile.TemporaryDirectory(prefix=".validation-", dir=self.out_dir) as tmp:
-            candidate = Path(tmp) / "model.zip"
-            self.model.save(candidate)
-            shutil.copyfile(self.out_dir / "config.yml", Path(tmp) / "config.yml")
-            delays = [
-                evaluate(str(candidate), self.scenario, seed=s, env_kwargs=kwargs)["delay_mean"] for s in self.settings.seeds
-            ]
-            delay = float(np.mean(delays))
-            best = bool(delay < self.best_delay)
-            if best:
-                self.best_delay = delay
-                os.replace(candidate, self.out_dir / BEST_MODEL)  # same folder: atomic
-        set_random_state(self.model, generators)
-        self._append(decisions, delay, delays, best)
+        try:
+            # Saved beside a copy of config.yml, the candidate loads as `evaluate` loads any trained model.
+            with tempfile.TemporaryDirectory(prefix=TEMP_PREFIX, dir=self.out_dir) as tmp:
+                candidate = Path(tmp) / "model.zip"
+                self.model.save(candidate)
+                shutil.copyfile(self.out_dir / "config.yml", Path(tmp) / "config.yml")
+                delays = [self._play(candidate, seed) for seed in self.settings.seeds]
+                delay = float(np.mean(delays))
+                best = bool(delay < self.best_delay)  # False for NaN
+                if best:
+                    self.best_delay = delay
+                    os.replace(candidate, self.out_dir / BEST_MODEL)  # same folder: atomic
+        finally:
+            set_random_state(self.model, generators)
+        self._append(decisions, delay, delays, time.monotonic() - start, best)
         self.logger.record("validation/delay_mean", delay)
         self.logger.record("validation/best_delay_mean", self.best_delay)
         if self.verbose:
             print(f"validation at {decisions} decisions: {delay:.2f} s/veh (best {self.best_delay:.2f})")
-        self._next = decisions + self.settings.every
+        self._last, self._next = decisions, decisions + self.settings.every
         return delay
 
-    def _append(self, decisions: int, delay: float, delays: Sequence[float], best: bool) -> None:
+    def _play(self, candidate: Path, seed: int) -> float:
+        from sb3_maddpg.envs.sumo import libsumo_in_use
+        from sb3_maddpg.evaluation.runner import evaluate
+
+        kwargs = {**self.env_kwargs, "backend": "traci" if libsumo_in_use() else "libsumo"}
+        try:
+            return float(evaluate(str(candidate), self.scenario, seed=seed, env_kwargs=kwargs)["delay_mean"])
+        except SimulationError as exc:  # one failed episode must not end a long training
+            warnings.warn(f"validation episode on seed {seed} failed, scored NaN: {exc}", SimulationWarning, stacklevel=2)
+            return float("nan")
+
+    def _append(self, decisions: int, delay: float, delays: Sequence[float], seconds: float, best: bool) -> None:
         rows = read_rows(self.csv_path)
-        header = ["timesteps", "delay_mean", *(f"delay_{s}" for s in self.settings.seeds), "best"]
-        row = [decisions, f"{delay:.6g}", *(f"{d:.6g}" for d in delays), int(best)]
+        header = ["timesteps", "delay_mean", *(f"delay_{s}" for s in self.settings.seeds), "seconds", "best"]
+        row = [decisions, repr(delay), *(repr(float(d)) for d in delays), f"{seconds:.2f}", int(best)]
 
         def write(path: Path) -> None:
             with path.open("w", newline="") as file:
-                writer = csv.writer(file)
+                writer = csv.writer(file, lineterminator="\n")
                 writer.writerow(header)
-                writer.writerows([old[k] for k in header] for old in rows)
+                writer.writerows([old.get(k, "") for k in header] for old in rows)
                 writer.writerow(row)
 
         write_atomic(self.csv_path, write)  # a kill mid-write keeps the previous rows
+
+
+def remove_leftovers(out_dir: Path) -> None:
+    """Remove what an earlier run in ``out_dir`` left of its validation: its files and killed validations' temporary folders.
+
+    :param out_dir: the run's folder
+    """
+    for name in FILES:
+        (out_dir / name).unlink(missing_ok=True)
+    for leftover in out_dir.glob(f"{TEMP_PREFIX}*"):
+        shutil.rmtree(leftover, ignore_errors=True)
+
+
+def validation_seconds(out_dir: Path) -> float:
+    """Seconds a run spent validating (0 without ``validation.csv``, or from before it recorded them).
+
+    :param out_dir: the run's folder
+    """
+    return sum(float(row.get("seconds") or 0.0) for row in read_rows(out_dir / CSV))

@@ -223,12 +223,17 @@ def test_neighbourhood_critics_read_only_their_neighbours(tmp_path):
     for changed in (critic(far, actions), critic(obs, other)):
         assert th.equal(changed[:2], q[:2]) and not th.allclose(changed[2:], q[2:])
     # The masked first-layer weights get no gradient: training leaves them where they started.
-    initial = MADDPG(env, seed=0, **FAST, policy_kwargs=dict(critic_input="neighbours")).critic.input_layer.weight
-    outside = critic.input_mask.expand_as(initial) == 0
-    assert outside.any() and th.equal(critic.input_layer.weight[outside], initial[outside])
+    outside = critic.input_mask.expand_as(critic.input_layer.weight) == 0
+    assert outside.any() and not critic.input_layer.weight[outside].any()  # zero from the start, and kept
     model.save(tmp_path / "model.zip")
     loaded = MADDPG.load(tmp_path / "model.zip", env=env)
     assert loaded.policy.critic_input == "neighbours" and th.equal(loaded.critic(obs, actions), q)
+    # An env that does not list neighbours keeps the saved ones; one that lists others is refused.
+    unlisted = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1)
+    assert th.equal(MADDPG.load(tmp_path / "model.zip", env=unlisted).critic(obs, actions), q)
+    ring = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=((1, 3), (0, 2), (1, 3), (0, 2)))
+    with pytest.raises(ValueError, match=r"the model's critics read the neighbours .* the env lists"):
+        MADDPG.load(tmp_path / "model.zip", env=ring)
 
 
 def test_neighbourhood_critics_refuse_what_they_cannot_do():

@@ -18,6 +18,7 @@ from sb3_maddpg import config as cfg
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.maddpg import MADDPG
 from sb3_maddpg.training import train
+from sb3_maddpg.validation import validation_seconds
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
@@ -68,7 +69,9 @@ def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, 
     assert [int(r["timesteps"]) for r in table] == list(range(2 * EPISODE, TOTAL + 1, EPISODE))
     delays = [float(r["delay_mean"]) for r in table]
     for r in table:
-        assert float(r["delay_mean"]) == pytest.approx((float(r["delay_100"]) + float(r["delay_101"])) / 2, rel=1e-5)
+        assert float(r["delay_mean"]) == pytest.approx((float(r["delay_100"]) + float(r["delay_101"])) / 2, rel=1e-12)
+        assert float(r["seconds"]) > 0
+    assert validation_seconds(validated) == pytest.approx(sum(float(r["seconds"]) for r in table))
     # A row is flagged best when it beats every earlier one; best_model.zip is the last flagged row's policy.
     flags = [int(r["best"]) for r in table]
     assert flags == [int(d < min(delays[:i], default=float("inf"))) for i, d in enumerate(delays)]
@@ -77,7 +80,7 @@ def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, 
     # best_model.zip scores exactly what its row recorded.
     for seed in (100, 101):
         again = evaluate(str(validated / "best_model.zip"), "tiny", seed=seed)["delay_mean"]
-        assert again == pytest.approx(float(table[best][f"delay_{seed}"]), rel=1e-5)
+        assert again == float(table[best][f"delay_{seed}"])  # written in full precision
     assert (validated / "model.zip").is_file()
 
 
@@ -136,7 +139,11 @@ def test_resumed_run_restores_its_validation_history(
     train("maddpg", "tiny", out, resume=True, progress_bar=False)
     ref = tmp_path / "ref"
     train("maddpg", "tiny", ref, config_file=conf, timesteps=TOTAL, progress_bar=False)
-    assert rows(out / "validation.csv") == rows(ref / "validation.csv")
+
+    def scores(path: Path) -> list[dict[str, str]]:
+        return [{k: v for k, v in row.items() if k != "seconds"} for row in rows(path)]
+
+    assert scores(out / "validation.csv") == scores(ref / "validation.csv")
     reference = weights(ref / "best_model.zip")
     for name, value in weights(out / "best_model.zip").items():
         assert th.equal(value, reference[name]), name
@@ -158,3 +165,34 @@ def test_compare_load_best_evaluates_best_models_where_runs_have_them(tmp_path: 
     assert played[0]["delay_mean"] == pytest.approx(seed0["delay_mean"])
     assert played[1]["model"].endswith("seed1/model.zip")
     assert (evals / "seed1.json").stat().st_mtime_ns == before[1]  # reused: the same model file
+    report = (out / "results.md").read_text()
+    assert "Validated best models (best_model.zip) are evaluated for maddpg (seeds 0), final models for the rest." in report
+
+
+def test_failed_validation_episode_scores_nan_and_training_goes_on(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, one_thread: None
+) -> None:
+    """A SUMO failure in a validation episode is a NaN row and a warning; an earlier run's leftovers are removed."""
+    from sb3_maddpg.envs.errors import SimulationError, SimulationWarning
+    from sb3_maddpg.evaluation import runner
+
+    out = tmp_path / "run"
+    (out / ".validation-killed").mkdir(parents=True)  # what a killed validation leaves
+    real = runner.evaluate
+    calls = []
+
+    def fail_once(controller, scenario, *, seed, env_kwargs):
+        calls.append(seed)
+        if len(calls) == 1:
+            raise SimulationError("SUMO died (test)")
+        return real(controller, scenario, seed=seed, env_kwargs=env_kwargs)
+
+    monkeypatch.setattr(runner, "evaluate", fail_once)
+    conf = config_file(tmp_path, "validated", validation={"seeds": [100], "start": 2 * EPISODE, "every": 2 * EPISODE})
+    with pytest.warns(SimulationWarning, match="validation episode on seed 100 failed, scored NaN: SUMO died"):
+        train("maddpg", "tiny", out, config_file=conf, timesteps=5 * EPISODE, progress_bar=False)
+    table = rows(out / "validation.csv")
+    # 60 and 120 at episode ends, and the final policy at 150 when the training ends.
+    assert [int(r["timesteps"]) for r in table] == [60, 120, 150]
+    assert table[0]["delay_mean"] == "nan" and table[0]["best"] == "0" and table[1]["best"] == "1"
+    assert not list(out.glob(".validation-*")) and (out / "best_model.zip").is_file()

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, NamedTuple
+from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
 import torch as th
@@ -55,8 +55,10 @@ class MultiAgentReplayBuffer(ReplayBuffer):
     agent_rewards: np.ndarray
     sub_policies: np.ndarray
     # Arrays with one row per stored step (SB3's and ours)
-    PER_STEP = ("observations", "next_observations", "actions", "rewards", "dones", "timeouts")
-    PER_STEP += ("agent_rewards", "sub_policies")
+    PER_STEP: ClassVar[tuple[str, ...]] = (
+        *("observations", "next_observations", "actions", "rewards", "dones", "timeouts"),
+        *("agent_rewards", "sub_policies"),
+    )
 
     def __getstate__(self) -> dict[str, Any]:
         """Pickle (``save_replay_buffer``, checkpoints) only the rows filled so far: a buffer a tenth full saves a tenth."""
@@ -71,6 +73,7 @@ class MultiAgentReplayBuffer(ReplayBuffer):
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
+        """Unpickle, with the arrays of a partly filled buffer grown back to ``buffer_size`` rows."""
         rows = state.pop("_stored_rows", None)
         self.__dict__.update(state)
         if rows is not None:  # back to the full allocation, the unfilled rows zero as a new buffer's

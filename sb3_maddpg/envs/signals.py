@@ -112,13 +112,13 @@ def neighbour_lights(api: Any, layouts: tuple[SignalLayout, ...], max_hops: int 
     near: list[set[int]] = [set() for _ in layouts]
     for i, layout in enumerate(layouts):
         frontier, seen = set(layout.out_lanes), set(layout.out_lanes)
-        for _ in range(max_hops):
+        for hop in range(max_hops):
             following: set[str] = set()
             for lane in frontier:
                 if lane in owners:  # a light's incoming lane: the search stops there
                     near[i] |= owners[lane] - {i}
-                    continue
-                following |= {link[0] for link in api.lane.getLinks(lane)} - seen
+                elif hop < max_hops - 1:
+                    following |= {link[0] for link in api.lane.getLinks(lane)} - seen
             seen |= following
             frontier = following
     for i, found in enumerate(near):  # feeding works both ways for the critics

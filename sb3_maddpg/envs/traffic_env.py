@@ -41,6 +41,18 @@ def _positive_int(name: str, value: Any, minimum: int) -> int:
     return int(value)
 
 
+def _structure_args(args: list[str]) -> tuple[str, ...]:
+    """SUMO's arguments without its output options (``--tripinfo-output FILE``, ...): what the lights'
+    structure depends on, so that evaluations writing to fresh temporary files share one probe."""
+    kept, tokens = [], iter(args)
+    for token in tokens:
+        if token.startswith("--") and "output" in token:
+            next(tokens, None)  # every SUMO output option takes a value
+        else:
+            kept.append(token)
+    return tuple(kept)
+
+
 @functools.cache
 def _read_signals(
     args: tuple[str, ...], backend: str, name: str
@@ -181,7 +193,7 @@ class TrafficSignalEnv(ParallelEnv):
             *("--time-to-teleport", str(time_to_teleport), "--no-step-log", "true", "--no-warnings", "true"),
             *map(str, sumo_args),
         ]
-        self.signals, self.neighbours = _read_signals(tuple(self._base_args), backend, self.name)
+        self.signals, self.neighbours = _read_signals(_structure_args(self._base_args), backend, self.name)
         self.possible_agents = [s.tls_id for s in self.signals]
         self.agents: list[str] = []
         self._observation_spaces = {s.tls_id: observation_space(observation, s) for s in self.signals}

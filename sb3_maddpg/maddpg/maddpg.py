@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 import io
+import numbers
 import pathlib
 import zipfile
 from typing import Any, ClassVar, TypeVar
@@ -78,7 +80,7 @@ class MADDPG(OffPolicyAlgorithm):
     :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
     :param replay_buffer_kwargs: keyword arguments of the replay buffer
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``,
-        ``share_critic``, ``optimizer_kwargs``), see :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`
+        ``share_critic``, ``critic_input``, ``optimizer_kwargs``), see :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`
     :param stats_window_size: episodes averaged in the rollout logs
     :param tensorboard_log: the log location for TensorBoard (None: no logging)
     :param verbose: 0 none, 1 info, 2 debug
@@ -133,7 +135,7 @@ class MADDPG(OffPolicyAlgorithm):
             ("exploration_initial_eps", exploration_initial_eps),
             ("exploration_final_eps", exploration_final_eps),
         ):
-            if not (isinstance(value, (int, float)) and not isinstance(value, bool) and 0.0 <= value <= 1.0):
+            if not (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)) and 0.0 <= value <= 1.0):
                 raise ValueError(f"{name} must be a number in [0, 1], got {value!r}")
         if not isinstance(n_sub_policies, int) or n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be an integer >= 1, got {n_sub_policies!r}")
@@ -196,11 +198,21 @@ class MADDPG(OffPolicyAlgorithm):
     def _setup_model(self) -> None:
         if self.env is not None:
             env_layout = self._check_env(self.env)
-            if self.agent_layout is not None and env_layout != self.agent_layout:
+            saved = self.agent_layout
+            if saved is not None and env_layout != saved:
                 raise ValueError(
-                    f"the model's agents {self.agent_layout} do not match the env's {env_layout}: "
+                    f"the model's agents {saved} do not match the env's {env_layout}: "
                     "use the env (network) the model was trained on"
                 )
+            if saved is not None and saved.neighbours is not None:
+                # Neighbourhood critics were trained on the saved neighbours: they must stay.
+                other = env_layout.neighbours not in (None, saved.neighbours)
+                if self.policy_kwargs.get("critic_input") == "neighbours" and other:
+                    raise ValueError(
+                        f"the model's critics read the neighbours {saved.neighbours}, the env lists {env_layout.neighbours}: "
+                        "use the env (network and SUMO version) the model was trained on"
+                    )
+                env_layout = dataclasses.replace(env_layout, neighbours=saved.neighbours)
             self.agent_layout = env_layout
         if self.replay_buffer_class is None:
             self.replay_buffer_class = MultiAgentReplayBuffer

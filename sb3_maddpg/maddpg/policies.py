@@ -182,6 +182,9 @@ class MultiAgentCritic(nn.Module):
         # [n_agents, in_features, 1] or None; rebuilt from the layout when a model loads
         self.register_buffer("input_mask", None if mask is None else mask.unsqueeze(-1).float(), persistent=False)
         self.input_layer = StackedLinear(n_nets, in_features, net_arch[0], fan_in=fan_in)
+        if self.input_mask is not None:
+            with th.no_grad():  # weights the critics never read are zero in the saved state, not random
+                self.input_layer.weight.mul_(self.input_mask)
         if shared:
             self.agent_id = nn.Parameter(th.empty(1, n_agents, net_arch[0]).uniform_(-1, 1) / fan_in[0] ** 0.5)
         self.head = nn.Sequential(

@@ -49,6 +49,18 @@ sb3_maddpg/cologne8-v0:
     start: 3600
     every: 360
 
+sb3_maddpg/grid4x4-v0:
+  # 30 episodes of 360 decisions (10 s). Without exploration the first learned actors deadlock the
+  # grid (1452 s/veh); with random actions falling from 1 to 0 over 80% of the run and neighbourhood
+  # critics, seed 0 reaches 43.54 s/veh (README "Tuning MADDPG"; max-pressure 40.27, not beaten yet)
+  n_timesteps: 10800
+  policy: MlpPolicy
+  learning_starts: 360
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours')"
+
 sb3_maddpg/paper-standin-v0:
   # Decisions every 10 s instead of the paper's 1 s (the paper's 4 s yellow and 5 s min green stay):
   # ten times fewer decisions per episode; 30 episodes of 360 decisions. Early policies gridlock the

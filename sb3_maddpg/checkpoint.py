@@ -31,7 +31,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.save_util import load_from_pkl, save_to_pkl
 from stable_baselines3.common.vec_env import VecEnv
 
-from sb3_maddpg.common.utils import write_atomic, write_json_atomic
+from sb3_maddpg.common.utils import copy_atomic, write_atomic, write_json_atomic
 from sb3_maddpg.config import ConfigError
 
 if TYPE_CHECKING:
@@ -164,10 +164,10 @@ def save_checkpoint(
     write_atomic(folder / "model.zip", model.save)
     write_atomic(folder / "replay_buffer.pkl", model.save_replay_buffer)
     write_atomic(folder / "state.pkl", lambda path: save_to_pkl(path, state))
-    write_atomic(folder / "learning_curve.csv", lambda path: shutil.copyfile(curve_path, path))
+    copy_atomic(curve_path, folder / "learning_curve.csv")
     kept = [extra for extra in extras if extra.is_file()]
     for extra in kept:
-        write_atomic(folder / extra.name, lambda path, source=extra: shutil.copyfile(source, path))
+        copy_atomic(extra, folder / extra.name)
     manifest = {
         "step": step,
         "timesteps": model.num_timesteps,
@@ -207,7 +207,7 @@ class Checkpoint:
         """
         for name in names:
             if name in self.extras:
-                write_atomic(out_dir / name, lambda path, source=self.folder / name: shutil.copyfile(source, path))
+                copy_atomic(self.folder / name, out_dir / name)
             else:
                 (out_dir / name).unlink(missing_ok=True)
 

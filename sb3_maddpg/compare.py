@@ -341,12 +341,14 @@ def table_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
 
 def _models_played(layout: Layout, settings: Mapping[str, Any]) -> str:
     """Which model file of each learner's runs was evaluated, as a sentence."""
+    if not settings.get("load_best"):
+        return "Each learner is evaluated by its final model (model.zip). "
     best = {
         algo: [seed for seed in settings["seeds"] if layout.policy(algo, seed, True).name == BEST_MODEL]
         for algo in settings["learners"]
     }
     chosen = [f"{a} (seeds {', '.join(map(str, s))})" for a, s in best.items() if s]
-    if not settings.get("load_best") or not chosen:
+    if not chosen:
         return "Each learner is evaluated by its final model (model.zip). "
     return f"Validated best models (best_model.zip) are evaluated for {'; '.join(chosen)}, final models for the rest. "
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import copy
 import difflib
 import inspect
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -65,6 +65,17 @@ def load_file(path: str | Path) -> dict[str, Any]:
     return data
 
 
+def did_you_mean(name: str, choices: Iterable[str], otherwise: str = "") -> str:
+    """A message's hint for a misspelled name: ``"; did you mean 'x'?"`` with the closest choice, else ``otherwise``.
+
+    :param name: the name given
+    :param choices: the valid names
+    :param otherwise: the hint when no choice is close
+    """
+    close = difflib.get_close_matches(name, sorted(choices), n=1)
+    return f"; did you mean {close[0]!r}?" if close else otherwise
+
+
 def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
     """Raise a ConfigError naming any unknown key (with the closest valid one) or a wrongly typed special key.
 
@@ -75,9 +86,7 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
     valid = allowed_keys(algo_class)
     for key, value in entry.items():
         if key not in valid:
-            close = difflib.get_close_matches(key, sorted(valid), n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else ""
-            raise ConfigError(f"{where}: unknown key {key!r} for {algo_class.__name__}{hint}")
+            raise ConfigError(f"{where}: unknown key {key!r} for {algo_class.__name__}{did_you_mean(key, valid)}")
         expected = SPECIAL_KEYS.get(key)
         if key in COUNT_KEYS and isinstance(value, float) and value.is_integer():
             continue
@@ -136,8 +145,7 @@ def check_key(data: Mapping[str, Any], key: str, source: str) -> None:
     :param source: the file's name, for the message
     """
     if key not in data:
-        close = difflib.get_close_matches(key, [k for k in data if k != "default"], n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else f"; its entries: {', '.join(data)}"
+        hint = did_you_mean(key, [k for k in data if k != "default"], f"; its entries: {', '.join(data)}")
         raise ConfigError(f"{source} has no entry {key!r}{hint}")
 
 

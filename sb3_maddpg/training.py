@@ -36,7 +36,7 @@ from sb3_maddpg.checkpoint import (
     latest_checkpoint,
     write_atomic,
 )
-from sb3_maddpg.common.utils import data_dir, write_text_atomic
+from sb3_maddpg.common.utils import copy_atomic, data_dir, write_text_atomic
 from sb3_maddpg.envs.joint_env import make_env
 from sb3_maddpg.validation import FILES as VALIDATION_FILES
 from sb3_maddpg.validation import ValidationCallback, ValidationSettings
@@ -382,7 +382,7 @@ def train(
             checkpoint.restore_envs(venv)
             model = checkpoint.load_model(algo_class, venv, verbose=verbose, tensorboard_log=str(out / "tensorboard"))
             # The curve as it was at the checkpoint: rows of episodes finished after it are dropped.
-            write_atomic(curve_path, lambda path: shutil.copyfile(checkpoint.folder / "learning_curve.csv", path))
+            copy_atomic(checkpoint.folder / "learning_curve.csv", curve_path)
             checkpoint.restore_extras(out, VALIDATION_FILES)
             callbacks.append(RestoreRandomState(checkpoint.state))
         if validation is not None:

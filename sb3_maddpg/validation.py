@@ -24,7 +24,6 @@ one without.
 from __future__ import annotations
 
 import csv
-import difflib
 import os
 import shutil
 import tempfile
@@ -40,7 +39,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_maddpg.checkpoint import random_state, set_random_state
 from sb3_maddpg.common.utils import write_atomic
-from sb3_maddpg.config import ConfigError
+from sb3_maddpg.config import ConfigError, did_you_mean
 from sb3_maddpg.envs.errors import SimulationError, SimulationWarning
 
 BEST_MODEL = "best_model.zip"
@@ -74,8 +73,7 @@ class ValidationSettings:
             raise ConfigError(f"{where}: validation must be a dictionary with seeds (and start, every), got {value!r}")
         for key in value:
             if key not in FIELDS:
-                close = difflib.get_close_matches(str(key), FIELDS, n=1)
-                hint = f"; did you mean {close[0]!r}?" if close else f"; use {', '.join(FIELDS)}"
+                hint = did_you_mean(str(key), FIELDS, f"; use {', '.join(FIELDS)}")
                 raise ConfigError(f"{where}: unknown key {key!r} in validation{hint}")
         seeds = value.get("seeds")
         if not isinstance(seeds, list) or not seeds or not all(_is_count(s) for s in seeds):

@@ -3,6 +3,7 @@
 import json
 import math
 import os
+import shutil
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -67,6 +68,15 @@ def write_atomic(path: str | Path, write: Callable[[Path], Any]) -> Path:
     finally:
         tmp.unlink(missing_ok=True)
     return path
+
+
+def copy_atomic(source: str | Path, path: str | Path) -> Path:
+    """Copy a file atomically (see :func:`write_atomic`).
+
+    :param source: the file to copy
+    :param path: the copy
+    """
+    return write_atomic(path, lambda tmp: shutil.copyfile(source, tmp))
 
 
 def write_text_atomic(path: str | Path, text: str) -> Path:

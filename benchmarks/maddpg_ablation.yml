@@ -2,6 +2,7 @@
 # 30 episodes of cologne8 (10800 decisions, 10 s steps), random actions for the first episode:
 #   sb3-maddpg train --scenario cologne8 --seed S -c benchmarks/maddpg_ablation.yml --config-key KEY --out runs/ablation/KEY-S
 #   sb3-maddpg evaluate --scenario cologne8 --controller runs/ablation/KEY-S/model.zip --seed S
+# The *-explore-* entries were measured on grid4x4 (and ingolstadt21) the same way (--scenario grid4x4).
 
 default:  # Table 1 (the class defaults)
   n_timesteps: 10800
@@ -79,3 +80,62 @@ lr-decay-explore-neighbours-60ep:  # lr-decay-explore-neighbours over 60 episode
     seeds: [1000, 1001]
     start: 10800
     every: 720
+
+lr-decay-explore-neighbours-shared-actor:  # lr-decay-explore-neighbours, and same-shaped lights share one actor
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+
+lr-decay-explore-shared-mean-field:  # lr-decay-explore, one actor for same-shaped lights and one mean-field critic for all
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='mean-field', share_actor=True, share_critic=True)"
+
+lr-decay-explore-neighbours-shared-actor-gamma-0.99:  # lr-decay-explore-neighbours-shared-actor with gamma 0.99 (IDQN's)
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+
+lr-decay-explore-half-neighbours-shared-actor:  # lr-decay-explore-neighbours-shared-actor, random actions falling to 0 over half the run
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.5
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+
+lr-decay-explore-neighbours-shared-actor-greedy:  # lr-decay-explore-neighbours-shared-actor, rollouts play the actors' argmax (plus the noise layer), not softmax samples
+  learning_rate: lin_1e-3
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+
+lr-decay-explore-neighbours-shared-actor-gamma-0.99-greedy-validation:  # the -gamma-0.99 and -greedy changes together, and the run keeps its best policy on two held-out seeds
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+lr-decay-explore-neighbours-shared-actor-gamma-0.99-greedy:  # the grid4x4 entry without validation (ingolstadt21 README note)
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"

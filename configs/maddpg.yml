@@ -51,15 +51,23 @@ sb3_maddpg/cologne8-v0:
 
 sb3_maddpg/grid4x4-v0:
   # 30 episodes of 360 decisions (10 s). Without exploration the first learned actors deadlock the
-  # grid (1452 s/veh); with random actions falling from 1 to 0 over 80% of the run and neighbourhood
-  # critics, seed 0 reaches 43.54 s/veh (README "Tuning MADDPG"; max-pressure 40.27, not beaten yet)
+  # grid (1452 s/veh); random actions falling from 1 to 0 over 80% of the run keep it moving. The 16
+  # lights are alike and share one actor; each critic reads its neighbourhood; rollouts play the
+  # actors' argmax (the random actions explore); gamma 0.99 (IDQN's). From episode 10 on the run
+  # keeps its best policy on two held-out seeds (README "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
+  gamma: 0.99
+  rollout_actions: greedy
   exploration_fraction: 0.8
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.0
-  policy_kwargs: "dict(critic_input='neighbours')"
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
 
 sb3_maddpg/paper-standin-v0:
   # Decisions every 10 s instead of the paper's 1 s (the paper's 4 s yellow and 5 s min green stay):

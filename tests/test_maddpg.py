@@ -12,11 +12,14 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 from sb3_maddpg.common.envs import CueMatchingEnv
+from sb3_maddpg.common.torch_layers import StackedBatchNorm
 from sb3_maddpg.maddpg import MADDPG, MlpPolicy
+from sb3_maddpg.maddpg.actors import MADDPGActors
 
 FAST = dict(learning_starts=200, batch_size=64)
 HETEROGENEOUS = dict(n_agents=3, n_actions=(2, 3, 4), n_distractors=(0, 2, 1))
 CHAIN = ((1,), (0, 2), (1, 3), (2,))  # four agents in a row
+SHARED_MEAN_FIELD = dict(policy_kwargs=dict(share_actor=True, share_critic=True, critic_input="mean-field"))
 
 
 def _make_env(**kwargs) -> CueMatchingEnv:
@@ -32,8 +35,19 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         (dict(n_agents=3), dict(n_sub_policies=2)),
         (dict(n_agents=3, n_actions=3), dict(critic_loss="huber")),
         (dict(n_agents=4, neighbours=CHAIN), dict(policy_kwargs=dict(critic_input="neighbours"))),
+        (dict(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN), SHARED_MEAN_FIELD),
+        (dict(n_agents=3), dict(rollout_actions="greedy", exploration_fraction=0.5, exploration_initial_eps=1.0)),
     ],
-    ids=["separate-critics", "heterogeneous", "shared-critic", "ensemble", "huber-critic-loss", "neighbourhood-critics"],
+    ids=[
+        "separate-critics",
+        "heterogeneous",
+        "shared-critic",
+        "ensemble",
+        "huber-critic-loss",
+        "neighbourhood-critics",
+        "shared-actors-mean-field-critic",
+        "greedy-rollouts",
+    ],
 )
 def test_reaches_the_optimum(env_kwargs, model_kwargs):
     env = CueMatchingEnv(**env_kwargs)
@@ -242,10 +256,16 @@ def test_neighbourhood_critics_refuse_what_they_cannot_do():
     env = CueMatchingEnv(n_agents=4, neighbours=CHAIN)
     with pytest.raises(ValueError, match="cannot go with share_critic=True"):
         MADDPG(env, policy_kwargs=dict(critic_input="neighbours", share_critic=True))
-    with pytest.raises(ValueError, match="critic_input='local' is unknown: use one of joint, neighbours"):
+    with pytest.raises(ValueError, match="critic_input='mean-field' needs an env whose agent layout lists"):
+        MADDPG(CueMatchingEnv(), policy_kwargs=dict(critic_input="mean-field"))
+    with pytest.raises(ValueError, match="critic_input='local' is unknown: use one of joint, neighbours, mean-field"):
         MADDPG(env, policy_kwargs=dict(critic_input="local"))
     with pytest.raises(ValueError, match="neighbours must list, per agent, other agents' indices"):
         CueMatchingEnv(n_agents=2, neighbours=((0,), (0,)))
+    with pytest.raises(ValueError, match=r"other agents' indices \(each once\)"):
+        CueMatchingEnv(n_agents=3, neighbours=((1, 1), (0,), (0,)))
+    with pytest.raises(ValueError, match="share_actor must be True or False, got 'no'"):
+        MADDPG(env, policy_kwargs=dict(share_actor="no"))
 
 
 def test_random_action_schedule_explores_then_decays():
@@ -262,3 +282,110 @@ def test_random_action_schedule_explores_then_decays():
     for name in ("exploration_fraction", "exploration_initial_eps", "exploration_final_eps"):
         with pytest.raises(ValueError, match=f"{name} must be a number in \\[0, 1\\], got 1.5"):
             MADDPG(env, **{name: 1.5})
+
+
+def test_greedy_rollouts_play_the_actors_argmax():
+    env = CueMatchingEnv(n_agents=3, n_actions=(2, 3, 4))
+    model = MADDPG(env, seed=0, **FAST).learn(300)
+    obs, subs = th.rand(256, env.agent_layout.obs_dim), th.zeros(256, 3, dtype=th.long)
+    greedy = th.as_tensor(model.predict(obs.numpy(), deterministic=True)[0])
+    assert th.equal(model.policy.explore(obs, subs, noise_std=0.0, sample=False), greedy)
+    assert not th.equal(model.policy.explore(obs, subs, noise_std=0.0, sample=True), greedy)  # softmax samples
+    # what MADDPG's rollouts play: the argmax without the noise layer, softmax samples by default
+    model._last_obs = obs[:1].numpy()
+    model.noise_std, model.rollout_actions = 0.0, "greedy"
+    assert all(np.array_equal(model._sample_action(0)[0], greedy[:1].numpy()) for _ in range(20))
+    model.rollout_actions = "sample"
+    assert not all(np.array_equal(model._sample_action(0)[0], greedy[:1].numpy()) for _ in range(20))
+    with pytest.raises(ValueError, match="rollout_actions must be one of 'sample', 'greedy', got 'argmax'"):
+        MADDPG(env, rollout_actions="argmax")
+
+
+def test_shared_actors_are_one_network_per_shape(tmp_path):
+    # agents 0 and 2 have 3 observations and 2 phases, agents 1 and 3 have 4 and 3: two actors
+    env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)
+    model = MADDPG(env, seed=0, **FAST, policy_kwargs=dict(share_actor=True, critic_input="neighbours")).learn(300)
+    actor, layout = model.actor, model.agent_layout
+    assert all(p.shape[0] == 2 for p in actor.parameters())
+    obs = th.rand(8, layout.obs_dim)
+    obs[:, layout.obs_slices[2]] = obs[:, layout.obs_slices[0]]  # same observation, same network: same logits
+    model.policy.set_training_mode(False)
+    logits = actor(obs, th.zeros(8, 4, dtype=th.long))
+    assert th.equal(logits[0], logits[2]) and not th.equal(logits[1], logits[3])
+    # both agents' samples train their network: the gradient of one agent's loss alone is not all of it
+    model.policy.set_training_mode(True)
+    noisy = obs + th.rand_like(obs)
+
+    def first_layer_grad(agents: list[int]) -> th.Tensor:
+        actor.zero_grad()
+        actor(noisy, th.zeros(8, 4, dtype=th.long))[agents].logsumexp(-1).sum().backward()
+        return actor.hidden[0].weight.grad[0].clone()
+
+    assert not th.allclose(first_layer_grad([0]), first_layer_grad([0, 2]))
+    model.save(tmp_path / "model.zip")
+    loaded = MADDPG.load(tmp_path / "model.zip", env=env)
+    greedy = model.predict(obs.numpy(), deterministic=True)[0]
+    assert loaded.policy.share_actor and np.array_equal(loaded.predict(obs.numpy(), deterministic=True)[0], greedy)
+    exported = MADDPGActors.from_model(model)
+    again = MADDPGActors.load(exported.save(tmp_path / "actors.pt"))
+    assert again.actor.share and np.array_equal(again.predict(obs.numpy())[0], greedy)
+
+
+def test_shared_batch_norm_takes_statistics_over_every_agent_of_a_network():
+    norm, reference = StackedBatchNorm(2, 3), th.nn.BatchNorm1d(3)
+    x, nets = th.randn(3, 16, 3) * 4 + 1, th.tensor([1, 0, 1])  # rows 0 and 2 share network 1
+    out = norm(x, nets)
+    pooled = reference(th.cat([x[0], x[2]]))
+    assert th.allclose(out[0], pooled[:16], atol=1e-5) and th.allclose(out[2], pooled[16:], atol=1e-5)
+    assert th.allclose(norm.running_mean[1, 0], reference.running_mean) and th.allclose(
+        norm.running_var[1, 0], reference.running_var
+    )
+    norm.eval(), reference.eval()
+    assert th.allclose(norm(x, nets)[2], reference(x[2]), atol=1e-5)
+    norm.train()
+    before = norm.running_var[0].clone()
+    norm(x, th.tensor([1, 1, 1]))  # network 0 serves no row: its running statistics stay
+    assert th.equal(norm.running_var[0], before)
+
+
+@pytest.mark.parametrize("share_critic", [False, True])
+def test_mean_field_critics_read_their_own_and_their_neighbours_mean(share_critic):
+    env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)
+    policy_kwargs = dict(critic_input="mean-field", share_critic=share_critic)
+    model = MADDPG(env, seed=0, **FAST, policy_kwargs=policy_kwargs).learn(300)
+    critic, layout = model.critic, model.agent_layout
+    obs, actions = th.rand(8, layout.obs_dim), th.tensor([[0, 1, 1, 2]] * 8)
+    q = critic(obs, critic.one_hot(actions))
+    swapped = obs.clone()  # agent 1 sees the mean of agents 0 and 2 (same shapes): their order does not matter
+    swapped[:, layout.obs_slices[0]], swapped[:, layout.obs_slices[2]] = (
+        obs[:, layout.obs_slices[2]],
+        obs[:, layout.obs_slices[0]],
+    )
+    changed = critic(swapped, critic.one_hot(actions))
+    assert th.allclose(changed[1], q[1], atol=1e-6) and not th.allclose(changed[[0, 2, 3]], q[[0, 2, 3]])
+    far = critic.one_hot(th.tensor([[0, 1, 1, 0]] * 8))  # agent 3's action: only agents 2 and 3 read it
+    assert th.equal(critic(obs, far)[:2], q[:2]) and not th.allclose(critic(obs, far)[2:], q[2:])
+    # the actor loss's corrected pre-activation equals the critic on the replaced joint action
+    own = th.nn.functional.one_hot(th.tensor([[1], [2], [0], [1]]).expand(4, 8), 3).float() * critic.own_action_mask.unsqueeze(
+        1
+    )
+    buffer_own = th.nn.functional.one_hot(actions.T, 3).float()
+    corrected = critic.q_with_own_actions(obs, critic.one_hot(actions), buffer_own, own)
+    for i, a in enumerate([1, 2, 0, 1]):
+        replaced = actions.clone()
+        replaced[:, i] = a
+        assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+    assert critic.input_layer.weight.shape[:2] == (1 if share_critic else 4, 2 * (4 + 3))
+    # the first layer reads [o_i, a_i, mean of the neighbours' o_j, mean of their a_j], zero-padded to 4 and 3
+    one_hot = th.nn.functional.one_hot(actions, 3).float()
+    padded = th.zeros(8, 4, 4)
+    for j, obs_slice in enumerate(layout.obs_slices):
+        padded[:, j, : obs_slice.stop - obs_slice.start] = obs[:, obs_slice]
+    pre = critic._pre_activation(obs, critic.one_hot(actions))
+    for i, near in enumerate(CHAIN):
+        x = th.cat([padded[:, i], one_hot[:, i], padded[:, list(near)].mean(1), one_hot[:, list(near)].mean(1)], dim=1)
+        net = 0 if share_critic else i
+        expected = x @ critic.input_layer.weight[net] + critic.input_layer.bias[net]
+        if share_critic:
+            expected = expected + critic.agent_id[0, i]
+        assert th.allclose(pre[i], expected, atol=1e-5)

@@ -40,9 +40,13 @@ class AgentLayout:
             raise ValueError(f"AgentLayout: every agent needs at least one action, got {self.n_actions}")
         n = len(self.agent_ids)
         if self.neighbours is not None and (
-            len(self.neighbours) != n or any(not 0 <= j < n or j == i for i, near in enumerate(self.neighbours) for j in near)
+            len(self.neighbours) != n
+            or any(not 0 <= j < n or j == i for i, near in enumerate(self.neighbours) for j in near)
+            or any(len(set(near)) != len(near) for near in self.neighbours)
         ):
-            raise ValueError(f"AgentLayout: neighbours must list, per agent, other agents' indices, got {self.neighbours}")
+            raise ValueError(
+                f"AgentLayout: neighbours must list, per agent, other agents' indices (each once), got {self.neighbours}"
+            )
 
     @classmethod
     def from_sizes(

@@ -4,6 +4,9 @@ N small per-agent networks evaluated one after the other spend most of their tim
 launching tiny kernels; stacking their weights as ``[n, in, out]`` runs all of them in one batched
 matmul (as CORL's ``VectorizedLinear``). Every parameter keeps the network index as its first
 dimension, so per-network operations (gradient-norm clipping) reduce over the remaining dimensions.
+
+Agents can share a network (parameter sharing): the layers then take an ``index`` that says which
+network each input row uses; its weights are gathered per row, and their gradients add up.
 """
 
 from __future__ import annotations
@@ -36,15 +39,21 @@ class StackedLinear(nn.Module):
             self.weight.uniform_(-1.0, 1.0).mul_(bounds.view(n, 1, 1))
             self.bias.uniform_(-1.0, 1.0).mul_(bounds.view(n, 1, 1))
 
-    def forward(self, x: th.Tensor) -> th.Tensor:
-        """:param x: ``[n, batch, in_features]`` (or ``[batch, in_features]`` when ``n == 1``)"""
-        return th.matmul(x, self.weight) + self.bias
+    def forward(self, x: th.Tensor, index: th.Tensor | None = None) -> th.Tensor:
+        """:param x: ``[n, batch, in_features]`` (or ``[batch, in_features]`` when ``n == 1``);
+        ``[len(index), batch, in_features]`` with ``index``
+        :param index: the network of each input row (None: row j uses network j)
+        """
+        if index is None:
+            return th.matmul(x, self.weight) + self.bias
+        return th.matmul(x, self.weight[index]) + self.bias[index]
 
 
 class StackedBatchNorm(nn.Module):
     """``n`` independent ``BatchNorm1d`` layers over inputs of shape ``[n, batch, features]``.
 
-    Statistics are taken over the batch dimension only, so networks never share statistics.
+    Statistics are taken over the batch dimension only, so networks never share statistics; input
+    rows that share a network (``index``) pool theirs.
 
     :param n: number of stacked networks
     :param num_features: features per network
@@ -61,18 +70,41 @@ class StackedBatchNorm(nn.Module):
         self.register_buffer("running_mean", th.zeros(n, 1, num_features))
         self.register_buffer("running_var", th.ones(n, 1, num_features))
 
-    def forward(self, x: th.Tensor) -> th.Tensor:
-        """:param x: ``[n, batch, num_features]``"""
+    def forward(self, x: th.Tensor, index: th.Tensor | None = None) -> th.Tensor:
+        """:param x: ``[n, batch, num_features]``, or ``[len(index), batch, num_features]`` with ``index``
+        :param index: the network of each input row (None: row j uses network j); a network shared
+            by several rows takes its statistics over all of their batches
+        """
+        if index is None:
+            if self.training:
+                mean = x.mean(dim=1, keepdim=True)
+                var = x.var(dim=1, unbiased=False, keepdim=True)
+                self._update_running(mean, var, x.shape[1] / max(x.shape[1] - 1, 1))
+            else:
+                mean, var = self.running_mean, self.running_var
+            return (x - mean) / th.sqrt(var + self.eps) * self.weight + self.bias
         if self.training:
-            mean = x.mean(dim=1, keepdim=True)
-            var = x.var(dim=1, unbiased=False, keepdim=True)
-            with th.no_grad():
-                unbiased = var * (x.shape[1] / max(x.shape[1] - 1, 1))
-                self.running_mean.lerp_(mean, self.momentum)
-                self.running_var.lerp_(unbiased, self.momentum)
+            n = self.weight.shape[0]
+            count = (th.bincount(index, minlength=n) * x.shape[1]).clamp_min(1).to(x.dtype).view(n, 1, 1)
+            mean = x.new_zeros(n, 1, x.shape[-1]).index_add_(0, index, x.sum(dim=1, keepdim=True)) / count
+            sq = (x - mean[index]).pow(2).sum(dim=1, keepdim=True)
+            var = x.new_zeros(n, 1, x.shape[-1]).index_add_(0, index, sq) / count
+            used = th.zeros(n, 1, 1, dtype=th.bool, device=x.device).index_fill_(0, index, True)
+            # a network no row uses keeps its running statistics
+            running_mean, running_var = self.running_mean.detach(), self.running_var.detach()
+            self._update_running(
+                th.where(used, mean, running_mean), th.where(used, var, running_var), count / (count - 1).clamp_min(1)
+            )
+            mean, var = mean[index], var[index]
         else:
-            mean, var = self.running_mean, self.running_var
-        return (x - mean) / th.sqrt(var + self.eps) * self.weight + self.bias
+            mean, var = self.running_mean[index], self.running_var[index]
+        return (x - mean) / th.sqrt(var + self.eps) * self.weight[index] + self.bias[index]
+
+    def _update_running(self, mean: th.Tensor, var: th.Tensor, bessel: float | th.Tensor) -> None:
+        with th.no_grad():
+            unbiased = var * bessel
+            self.running_mean.lerp_(mean, self.momentum)
+            self.running_var.lerp_(unbiased, self.momentum)
 
 
 def stacked_mlp(
@@ -91,6 +123,18 @@ def stacked_mlp(
     for i, (d_in, d_out) in enumerate(itertools.pairwise(sizes)):
         layers += [StackedLinear(n, d_in, d_out, fan_in if i == 0 else None), activation_fn()]
     return nn.Sequential(*layers)
+
+
+def stacked_forward(layers: nn.Sequential, x: th.Tensor, index: th.Tensor | None) -> th.Tensor:
+    """Apply stacked layers (and element-wise activations) with each input row's network ``index``.
+
+    :param layers: stacked layers and activations, as :func:`stacked_mlp` builds
+    :param x: ``[rows, batch, features]``
+    :param index: the network of each row (None: row j uses network j)
+    """
+    for layer in layers:
+        x = layer(x, index) if isinstance(layer, (StackedLinear, StackedBatchNorm)) else layer(x)
+    return x
 
 
 def clip_grad_norm_per_network(parameters: Iterable[nn.Parameter], max_norm: float) -> th.Tensor:

@@ -78,6 +78,7 @@ class MADDPGActors:
             "obs_sizes": list(layout.obs_sizes),
             "n_actions": list(layout.n_actions),
             "n_sub_policies": self.actor.n_sub_policies,
+            "share": self.actor.share,
             "net_arch": self.net_arch,
             "activation_fn": self.activation_fn.__name__,
             "sub_policies": self.sub_policies,
@@ -103,7 +104,7 @@ class MADDPGActors:
         try:
             layout = AgentLayout.from_sizes(state["agent_ids"], state["obs_sizes"], state["n_actions"])
             activation = ACTIVATIONS[state["activation_fn"]]
-            actor = MultiAgentActor(layout, state["n_sub_policies"], state["net_arch"], activation)
+            actor = MultiAgentActor(layout, state["n_sub_policies"], state["net_arch"], activation, state.get("share", False))
             actor.load_state_dict(state["state_dict"])
         except (KeyError, RuntimeError, TypeError, ValueError) as exc:
             raise ValueError(f"{path} is a damaged actors file ({type(exc).__name__}: {exc}): export it again") from None

@@ -28,6 +28,7 @@ from sb3_maddpg.maddpg.policies import MADDPGPolicy, MlpPolicy, straight_through
 SelfMADDPG = TypeVar("SelfMADDPG", bound="MADDPG")
 
 CRITIC_LOSSES = {"mse": F.mse_loss, "huber": F.smooth_l1_loss}
+ROLLOUT_ACTIONS = ("sample", "greedy")
 # Penalty on the squared actor logits, as openai/maddpg and EPyMARL: keeps the softmax from saturating
 LOGIT_REGULARIZATION = 1e-3
 
@@ -67,6 +68,10 @@ class MADDPG(OffPolicyAlgorithm):
     :param gradient_steps: gradient steps per update (-1: as many as env steps collected)
     :param n_sub_policies: K, the sub-policies per agent (1: plain MADDPG)
     :param noise_std: standard deviation sigma of the exploration noise layer
+    :param rollout_actions: ``"sample"``: each agent's rollout phase is a sample of its softmax policy
+        (Gumbel noise, as Lowe et al.) plus the noise layer; ``"greedy"``: its argmax plus the noise
+        layer, as the paper's noise layer alone explores (with an exploration schedule, the random
+        phases explore instead)
     :param reward_scale: r_c, the factor applied to rewards in the critic targets
     :param shared_reward: train every agent on the team reward instead of ``info["agent_rewards"]``
     :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
@@ -79,7 +84,7 @@ class MADDPG(OffPolicyAlgorithm):
     :param exploration_final_eps: final probability of a random action
     :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
     :param replay_buffer_kwargs: keyword arguments of the replay buffer
-    :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``,
+    :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``, ``share_actor``,
         ``share_critic``, ``critic_input``, ``optimizer_kwargs``), see :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`
     :param stats_window_size: episodes averaged in the rollout logs
     :param tensorboard_log: the log location for TensorBoard (None: no logging)
@@ -107,6 +112,7 @@ class MADDPG(OffPolicyAlgorithm):
         gradient_steps: int = 1,
         n_sub_policies: int = 1,
         noise_std: float = 0.01,
+        rollout_actions: str = "sample",
         reward_scale: float = 1.0,
         shared_reward: bool = False,
         max_grad_norm: float | None = 1.0,
@@ -137,6 +143,10 @@ class MADDPG(OffPolicyAlgorithm):
         ):
             if not (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)) and 0.0 <= value <= 1.0):
                 raise ValueError(f"{name} must be a number in [0, 1], got {value!r}")
+        if rollout_actions not in ROLLOUT_ACTIONS:
+            raise ValueError(
+                f"rollout_actions must be one of {', '.join(map(repr, ROLLOUT_ACTIONS))}, got {rollout_actions!r}"
+            )
         if not isinstance(n_sub_policies, int) or n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be an integer >= 1, got {n_sub_policies!r}")
         super().__init__(
@@ -164,6 +174,7 @@ class MADDPG(OffPolicyAlgorithm):
         )
         self.n_sub_policies = n_sub_policies
         self.noise_std = noise_std
+        self.rollout_actions = rollout_actions
         self.reward_scale = reward_scale
         self.shared_reward = shared_reward
         self.max_grad_norm = max_grad_norm
@@ -207,7 +218,7 @@ class MADDPG(OffPolicyAlgorithm):
             if saved is not None and saved.neighbours is not None:
                 # Neighbourhood critics were trained on the saved neighbours: they must stay.
                 other = env_layout.neighbours not in (None, saved.neighbours)
-                if self.policy_kwargs.get("critic_input") == "neighbours" and other:
+                if self.policy_kwargs.get("critic_input", "joint") != "joint" and other:
                     raise ValueError(
                         f"the model's critics read the neighbours {saved.neighbours}, the env lists {env_layout.neighbours}: "
                         "use the env (network and SUMO version) the model was trained on"
@@ -262,7 +273,8 @@ class MADDPG(OffPolicyAlgorithm):
         else:
             obs = th.as_tensor(self._last_obs, device=self.device)  # type: ignore[arg-type]
             sub_policies = th.as_tensor(self._sub_policies, device=self.device)
-            action = self.policy.explore(obs, sub_policies, self.noise_std).cpu().numpy()
+            sample = self.rollout_actions == "sample"
+            action = self.policy.explore(obs, sub_policies, self.noise_std, sample).cpu().numpy()
             if self.exploration_rate > 0:  # no draws otherwise: runs without it stay as they were
                 assert self.agent_layout is not None
                 n_actions = np.array(self.agent_layout.n_actions)

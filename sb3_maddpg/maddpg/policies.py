@@ -12,9 +12,9 @@ from stable_baselines3.common.type_aliases import PyTorchObs, Schedule
 from torch import nn
 
 from sb3_maddpg.common.agent_layout import AgentLayout
-from sb3_maddpg.common.torch_layers import StackedBatchNorm, StackedLinear, stacked_mlp
+from sb3_maddpg.common.torch_layers import StackedBatchNorm, StackedLinear, stacked_forward, stacked_mlp
 
-CRITIC_INPUTS = ("joint", "neighbours")
+CRITIC_INPUTS = ("joint", "neighbours", "mean-field")
 
 
 def gumbel_noise(like: th.Tensor) -> th.Tensor:
@@ -57,14 +57,27 @@ class MultiAgentActor(nn.Module):
     In training mode the batch normalisation of every sub-policy uses the statistics of the whole
     minibatch.
 
+    With ``share=True`` agents of the same observation size and phase count share their actors
+    (parameter sharing, as RESCO's and our IDQN share one Q-network): sub-policy k of every agent in
+    a group is one network, trained on all of the group's samples, and its batch normalisation takes
+    its statistics over all of them. Execution stays decentralized: each agent's copy reads only its
+    own observation. MADDPG sums the agents' actor losses, so a shared network follows the sum of
+    its agents' gradients (clipped as one network's).
+
     :param agent_layout: the agents' observation slices and action counts
     :param n_sub_policies: K, the sub-policies per agent (policy ensembles, eq. (7))
     :param net_arch: hidden layer sizes
     :param activation_fn: activation of the hidden layers
+    :param share: one network per group of same-shaped agents (and sub-policy) instead of one per agent
     """
 
     def __init__(
-        self, agent_layout: AgentLayout, n_sub_policies: int, net_arch: list[int], activation_fn: type[nn.Module]
+        self,
+        agent_layout: AgentLayout,
+        n_sub_policies: int,
+        net_arch: list[int],
+        activation_fn: type[nn.Module],
+        share: bool = False,
     ) -> None:
         super().__init__()
         n_agents, k = agent_layout.n_agents, n_sub_policies
@@ -77,9 +90,18 @@ class MultiAgentActor(nn.Module):
         action_mask = th.arange(max_actions).unsqueeze(0) < th.tensor(agent_layout.n_actions).unsqueeze(1)
         self.register_buffer("action_mask", action_mask, persistent=False)
 
-        n_nets = n_agents * k  # network of sub-policy k of agent i: index i * k + k
-        per_net = [x for x in agent_layout.obs_sizes for _ in range(k)]
-        actions_per_net = [x for x in agent_layout.n_actions for _ in range(k)]
+        shapes = list(zip(agent_layout.obs_sizes, agent_layout.n_actions, strict=True))
+        groups = list(dict.fromkeys(shapes)) if share else shapes  # one network (per sub-policy) each
+        self.share = share
+        # the network of sub-policy k of agent i; None without sharing (network i * K + k)
+        net_index = None
+        if share:
+            group_of_agent = th.tensor([groups.index(shape) for shape in shapes])
+            net_index = (group_of_agent.unsqueeze(1) * k + th.arange(k)).flatten()
+        self.register_buffer("net_index", net_index, persistent=False)
+        n_nets = len(groups) * k
+        per_net = [obs for obs, _ in groups for _ in range(k)]
+        actions_per_net = [actions for _, actions in groups for _ in range(k)]
         self.hidden = stacked_mlp(n_nets, max_obs, net_arch, activation_fn, fan_in=per_net)
         self.scores = StackedLinear(n_nets, net_arch[-1] if net_arch else max_obs, max_actions)
         self.batch_norm = StackedBatchNorm(n_nets, max_actions)
@@ -96,8 +118,9 @@ class MultiAgentActor(nn.Module):
         local = obs[:, self.obs_index] * self.obs_mask  # [batch, n_agents, max_obs]
         local = local.transpose(0, 1).repeat_interleave(self.n_sub_policies, dim=0)  # [n_nets, batch, max_obs]
         valid = self.action_mask.repeat_interleave(self.n_sub_policies, dim=0).unsqueeze(1)
-        scores = self.batch_norm(self.scores(self.hidden(local))) * valid
-        logits = self.scale(scores).view(self.n_agents, self.n_sub_policies, batch, -1)
+        nets = self.net_index
+        scores = self.batch_norm(self.scores(stacked_forward(self.hidden, local, nets), nets), nets) * valid
+        logits = self.scale(scores, nets).view(self.n_agents, self.n_sub_policies, batch, -1)
         if self.n_sub_policies == 1:
             logits = logits[:, 0]
         else:
@@ -125,11 +148,22 @@ class MultiAgentCritic(nn.Module):
     layer's weights on the other inputs are held at zero by a fixed mask, which keeps the stacked
     batched layout and the correction above.
 
+    With ``inputs="mean-field"`` critic i reads its own observation and action and the mean of its
+    neighbours' observations and (one-hot) actions, Q_i(o_i, a_i, mean_j o_j, mean_j a_j) (the mean
+    action of Yang et al. 2018, "Mean Field Multi-Agent Reinforcement Learning"): its input no longer
+    grows with the neighbourhood and no longer depends on its order, so one critic (``shared=True``,
+    with the agent id) can serve every light. Its first layer holds weights for the four blocks only;
+    agent i's weights on the joint input are gathered from them (zero on what it does not read, its
+    neighbours' blocks divided by their number), so the stacked layout and the correction above stay.
+    Neighbours of different shapes are averaged position by position (zero-padded): the mean is
+    meaningful where lights are alike (grid4x4), less so on heterogeneous networks.
+
     :param agent_layout: the agents' observation slices and action counts (and neighbours)
     :param net_arch: hidden layer sizes (at least one)
     :param activation_fn: activation of the hidden layers
     :param shared: one critic for all agents, with an agent-id input
-    :param inputs: ``"joint"`` (every agent's observation and action, the paper's) or ``"neighbours"``
+    :param inputs: ``"joint"`` (every agent's observation and action, the paper's), ``"neighbours"``
+        or ``"mean-field"``
     """
 
     def __init__(
@@ -147,9 +181,9 @@ class MultiAgentCritic(nn.Module):
             raise ValueError(f"critic_input={inputs!r} is unknown: use one of {', '.join(CRITIC_INPUTS)}")
         if inputs == "neighbours" and shared:
             raise ValueError("critic_input='neighbours' needs one critic per agent: it cannot go with share_critic=True")
-        if inputs == "neighbours" and agent_layout.neighbours is None:
+        if inputs != "joint" and agent_layout.neighbours is None:
             raise ValueError(
-                "critic_input='neighbours' needs an env whose agent layout lists each agent's neighbours "
+                f"critic_input={inputs!r} needs an env whose agent layout lists each agent's neighbours "
                 "(sb3_maddpg.make_env's do): use critic_input='joint' on this env"
             )
         n_agents = agent_layout.n_agents
@@ -181,6 +215,14 @@ class MultiAgentCritic(nn.Module):
             fan_in = mask.sum(1).tolist()
         # [n_agents, in_features, 1] or None; rebuilt from the layout when a model loads
         self.register_buffer("input_mask", None if mask is None else mask.unsqueeze(-1).float(), persistent=False)
+        # mean-field first-layer rows: own observation, own action (from own_action_start), neighbours' means
+        self.own_action_start = max(agent_layout.obs_sizes)
+        rows, scale = (None, None) if inputs != "mean-field" else self._mean_field_rows(agent_layout)
+        self.register_buffer("row_index", rows, persistent=False)  # [n_agents, in_features] or None
+        self.register_buffer("row_scale", scale, persistent=False)  # [n_agents, in_features, 1] or None
+        if rows is not None:  # the four blocks
+            in_features = 2 * (max(agent_layout.obs_sizes) + max_actions)
+            fan_in = [in_features + (n_agents if shared else 0)] * n_nets
         self.input_layer = StackedLinear(n_nets, in_features, net_arch[0], fan_in=fan_in)
         if self.input_mask is not None:
             with th.no_grad():  # weights the critics never read are zero in the saved state, not random
@@ -193,6 +235,41 @@ class MultiAgentCritic(nn.Module):
             StackedLinear(n_nets, net_arch[-1], 1),
         )
 
+    def _mean_field_rows(self, layout: AgentLayout) -> tuple[th.Tensor, th.Tensor]:
+        """Which first-layer row each joint input of each agent's critic uses, and its factor.
+
+        Rows: own observation (``max_obs``), own action (``max_actions``), then the neighbours' mean
+        observation and mean action; factor 1 on the agent's own inputs, 1/n on each of its n
+        neighbours' inputs and 0 elsewhere.
+
+        :param layout: the agents' observation slices, action counts and neighbours
+        :return: row indices ``[n_agents, D]`` and factors ``[n_agents, D, 1]`` over the joint input
+        """
+        max_obs, max_actions = max(layout.obs_sizes), int(self.own_action_mask.shape[1])
+        in_features = layout.obs_dim + self.n_joint_actions
+        rows = th.zeros(layout.n_agents, in_features, dtype=th.long)
+        scale = th.zeros(layout.n_agents, in_features)
+
+        def block(i: int, j: int, obs_row: int, action_row: int, factor: float) -> None:
+            obs, start = layout.obs_slices[j], layout.obs_dim + int(self.action_offsets[j])
+            actions = slice(start, start + layout.n_actions[j])
+            rows[i, obs] = obs_row + th.arange(obs.stop - obs.start)
+            rows[i, actions] = action_row + th.arange(layout.n_actions[j])
+            scale[i, obs] = scale[i, actions] = factor
+
+        for i, near in enumerate(layout.neighbours or ()):
+            block(i, i, 0, max_obs, 1.0)
+            for j in near:
+                block(i, j, max_obs + max_actions, 2 * max_obs + max_actions, 1.0 / len(near))
+        return rows, scale.unsqueeze(-1)
+
+    def _input_weight(self) -> th.Tensor:
+        """The first layer's weights on the joint input: ``[n_nets, D, H]``, or ``[n_agents, D, H]`` (mean-field)."""
+        weight = self.input_layer.weight
+        if self.row_index is not None:
+            return weight[self.net_of_agent.unsqueeze(1), self.row_index] * self.row_scale
+        return weight if self.input_mask is None else weight * self.input_mask
+
     def one_hot(self, actions: th.Tensor) -> th.Tensor:
         """Joint one-hot actions ``[batch, sum(n_actions)]`` of discrete actions ``[batch, n_agents]``.
 
@@ -203,10 +280,10 @@ class MultiAgentCritic(nn.Module):
 
     def _pre_activation(self, obs: th.Tensor, joint_actions: th.Tensor) -> th.Tensor:
         x = th.cat([obs, joint_actions], dim=1)
-        if self.shared:
+        if self.shared and self.row_index is None:
             return (x @ self.input_layer.weight[0] + self.input_layer.bias[0]).unsqueeze(0) + self.agent_id[0].unsqueeze(1)
-        weight = self.input_layer.weight if self.input_mask is None else self.input_layer.weight * self.input_mask
-        return th.einsum("bd,ndh->nbh", x, weight) + self.input_layer.bias
+        pre = th.einsum("bd,ndh->nbh", x, self._input_weight()) + self.input_layer.bias
+        return pre + self.agent_id[0].unsqueeze(1) if self.shared else pre
 
     def forward(self, obs: th.Tensor, joint_actions: th.Tensor) -> th.Tensor:
         """Q-values of every agent.
@@ -226,8 +303,12 @@ class MultiAgentCritic(nn.Module):
         :param own: each agent's replacement action ``[n_agents, batch, max_actions]`` (zero at invalid actions)
         :return: ``[n_agents, batch]``
         """
-        rows = self.input_layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_rows]  # [n_agents, max_actions, H]
-        rows = rows * self.own_action_mask.unsqueeze(-1)
+        if self.row_index is None:
+            rows = self.input_layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_rows]
+        else:  # mean-field: every agent's own-action block
+            start = self.own_action_start
+            rows = self.input_layer.weight[self.net_of_agent, start : start + self.own_action_mask.shape[1]]
+        rows = rows * self.own_action_mask.unsqueeze(-1)  # [n_agents, max_actions, H]
         pre = self._pre_activation(obs, joint_actions) + th.bmm(own - buffer_own, rows)
         return self.head(pre).squeeze(-1)
 
@@ -243,9 +324,12 @@ class MADDPGPolicy(BasePolicy):
     :param net_arch: hidden layer sizes of actors and critics, or ``dict(pi=[...], qf=[...])``;
         ``[64, 64]`` by default (Table 1)
     :param activation_fn: activation of the hidden layers (leaky ReLU in the paper)
+    :param share_actor: agents of the same observation size and phase count share one actor
+        (parameter sharing); execution stays decentralized
     :param share_critic: one critic with an agent-id input for all agents instead of one per agent
     :param critic_input: what each critic reads: ``"joint"`` (every agent's observation and action,
-        the paper's) or ``"neighbours"`` (its own and its neighbours', from the env's agent layout)
+        the paper's), ``"neighbours"`` (its own and its neighbours', from the env's agent layout) or
+        ``"mean-field"`` (its own and its neighbours' mean, see :class:`MultiAgentCritic`)
     :param optimizer_class: optimizer of actors and critics (one over all stacked agents,
         element-wise equivalent to one per agent for Adam)
     :param optimizer_kwargs: optimizer keyword arguments, e.g. ``dict(weight_decay=...)`` (Table 1: 0)
@@ -265,6 +349,7 @@ class MADDPGPolicy(BasePolicy):
         n_sub_policies: int = 1,
         net_arch: list[int] | dict[str, list[int]] | None = None,
         activation_fn: type[nn.Module] = nn.LeakyReLU,
+        share_actor: bool = False,
         share_critic: bool = False,
         critic_input: str = "joint",
         optimizer_class: type[th.optim.Optimizer] = th.optim.Adam,
@@ -280,6 +365,9 @@ class MADDPGPolicy(BasePolicy):
         agent_layout.check_spaces(observation_space, action_space)
         if n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be at least 1, got {n_sub_policies}")
+        for name, flag in (("share_actor", share_actor), ("share_critic", share_critic)):
+            if not isinstance(flag, bool):
+                raise ValueError(f"{name} must be True or False, got {flag!r}")
         self.agent_layout = agent_layout
         self.n_sub_policies = n_sub_policies
         self.net_arch = [64, 64] if net_arch is None else net_arch
@@ -288,6 +376,7 @@ class MADDPGPolicy(BasePolicy):
         else:
             self.actor_arch = self.critic_arch = self.net_arch
         self.activation_fn = activation_fn
+        self.share_actor = share_actor
         self.share_critic = share_critic
         self.critic_input = critic_input
         # The sub-policy each agent executes in predict(); MADDPG's rollouts pass their own per episode
@@ -309,7 +398,9 @@ class MADDPGPolicy(BasePolicy):
 
     def make_actor(self) -> MultiAgentActor:
         """Build the (stacked) actors of all agents and sub-policies."""
-        return MultiAgentActor(self.agent_layout, self.n_sub_policies, self.actor_arch, self.activation_fn).to(self.device)
+        return MultiAgentActor(
+            self.agent_layout, self.n_sub_policies, self.actor_arch, self.activation_fn, self.share_actor
+        ).to(self.device)
 
     def make_critic(self) -> MultiAgentCritic:
         """Build the (stacked or shared) centralized critics."""
@@ -326,6 +417,7 @@ class MADDPGPolicy(BasePolicy):
             n_sub_policies=self.n_sub_policies,
             net_arch=self.net_arch,
             activation_fn=self.activation_fn,
+            share_actor=self.share_actor,
             share_critic=self.share_critic,
             critic_input=self.critic_input,
             optimizer_class=self.optimizer_class,
@@ -342,21 +434,25 @@ class MADDPGPolicy(BasePolicy):
             logits = logits + gumbel_noise(logits)
         return logits.argmax(dim=-1).T
 
-    def explore(self, observation: th.Tensor, sub_policies: th.Tensor, noise_std: float) -> th.Tensor:
-        """Exploratory joint action: a softmax sample of each agent's sub-policy, with the paper's noise layer.
+    def explore(self, observation: th.Tensor, sub_policies: th.Tensor, noise_std: float, sample: bool = True) -> th.Tensor:
+        """Exploratory joint action: a softmax sample of each agent's sub-policy (or its argmax), with the paper's noise layer.
 
-        Each agent's phase is ``argmax(logits + Gumbel noise + N(0, noise_std^2))``: the Gumbel noise
+        Each agent's phase is ``argmax(logits + Gumbel noise + N(0, noise_std^2))`` (without the
+        Gumbel noise for ``sample=False``): the Gumbel noise
         samples the softmax policy whose straight-through gradient trains the actor (Lowe et al.), the
         Gaussian noise is the paper's exploration layer (sigma = 0.01 in Table 1).
 
         :param observation: joint observations ``[n_envs, obs_dim]``
         :param sub_policies: the sub-policy each agent executes in each env ``[n_envs, n_agents]``
         :param noise_std: standard deviation sigma of the Gaussian noise layer
+        :param sample: add the Gumbel noise (a softmax sample); without it, the argmax plus the noise layer
         :return: ``[n_envs, n_agents]`` actions
         """
         with th.no_grad():
             logits = self.actor(observation.float(), sub_policies)
-            noisy = logits + gumbel_noise(logits) + noise_std * th.randn_like(logits)
+            if sample:
+                logits = logits + gumbel_noise(logits)
+            noisy = logits + noise_std * th.randn_like(logits)
             return noisy.argmax(dim=-1).T
 
     def set_training_mode(self, mode: bool) -> None:

@@ -139,3 +139,17 @@ lr-decay-explore-neighbours-shared-actor-gamma-0.99-greedy:  # the grid4x4 entry
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.0
   policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+
+grid4x4-entry-60ep:  # configs/maddpg.yml's grid4x4 entry over 60 episodes, validating every second episode of the second half
+  n_timesteps: 21600
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 10800
+    every: 720

@@ -153,3 +153,12 @@ grid4x4-entry-60ep:  # configs/maddpg.yml's grid4x4 entry over 60 episodes, vali
     seeds: [1000, 1001]
     start: 10800
     every: 720
+
+grid4x4-entry-constant-lr:  # configs/maddpg.yml's grid4x4 entry with Table 1's constant learning rate (1e-3), no validation
+  learning_rate: !!float 1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"

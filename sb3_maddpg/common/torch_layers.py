@@ -85,15 +85,16 @@ class StackedBatchNorm(nn.Module):
             return (x - mean) / th.sqrt(var + self.eps) * self.weight + self.bias
         if self.training:
             n = self.weight.shape[0]
-            count = (th.bincount(index, minlength=n) * x.shape[1]).clamp_min(1).to(x.dtype).view(n, 1, 1)
+            rows = th.bincount(index, minlength=n).view(n, 1, 1)
+            count = (rows * x.shape[1]).clamp_min(1).to(x.dtype)
             mean = x.new_zeros(n, 1, x.shape[-1]).index_add_(0, index, x.sum(dim=1, keepdim=True)) / count
             sq = (x - mean[index]).pow(2).sum(dim=1, keepdim=True)
             var = x.new_zeros(n, 1, x.shape[-1]).index_add_(0, index, sq) / count
-            used = th.zeros(n, 1, 1, dtype=th.bool, device=x.device).index_fill_(0, index, True)
-            # a network no row uses keeps its running statistics
-            running_mean, running_var = self.running_mean.detach(), self.running_var.detach()
+            used = rows > 0  # a network no row uses keeps its running statistics
             self._update_running(
-                th.where(used, mean, running_mean), th.where(used, var, running_var), count / (count - 1).clamp_min(1)
+                th.where(used, mean, self.running_mean),
+                th.where(used, var, self.running_var),
+                count / (count - 1).clamp_min(1),
             )
             mean, var = mean[index], var[index]
         else:

@@ -7,6 +7,7 @@ import io
 import numbers
 import pathlib
 import zipfile
+from collections.abc import Collection
 from typing import Any, ClassVar, TypeVar
 
 import numpy as np
@@ -31,6 +32,11 @@ CRITIC_LOSSES = {"mse": F.mse_loss, "huber": F.smooth_l1_loss}
 ROLLOUT_ACTIONS = ("sample", "greedy")
 # Penalty on the squared actor logits, as openai/maddpg and EPyMARL: keeps the softmax from saturating
 LOGIT_REGULARIZATION = 1e-3
+
+
+def _check_choice(name: str, value: Any, choices: Collection[str]) -> None:
+    if value not in choices:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
 
 
 class MADDPG(OffPolicyAlgorithm):
@@ -134,8 +140,8 @@ class MADDPG(OffPolicyAlgorithm):
             policy, env = "MlpPolicy", policy
         if env is None and _init_setup_model:
             raise ValueError("MADDPG needs an environment: MADDPG(env) or MADDPG('MlpPolicy', env)")
-        if critic_loss not in CRITIC_LOSSES:
-            raise ValueError(f"critic_loss must be one of {', '.join(map(repr, CRITIC_LOSSES))}, got {critic_loss!r}")
+        _check_choice("critic_loss", critic_loss, CRITIC_LOSSES)
+        _check_choice("rollout_actions", rollout_actions, ROLLOUT_ACTIONS)
         for name, value in (
             ("exploration_fraction", exploration_fraction),
             ("exploration_initial_eps", exploration_initial_eps),
@@ -143,10 +149,6 @@ class MADDPG(OffPolicyAlgorithm):
         ):
             if not (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)) and 0.0 <= value <= 1.0):
                 raise ValueError(f"{name} must be a number in [0, 1], got {value!r}")
-        if rollout_actions not in ROLLOUT_ACTIONS:
-            raise ValueError(
-                f"rollout_actions must be one of {', '.join(map(repr, ROLLOUT_ACTIONS))}, got {rollout_actions!r}"
-            )
         if not isinstance(n_sub_policies, int) or n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be an integer >= 1, got {n_sub_policies!r}")
         super().__init__(

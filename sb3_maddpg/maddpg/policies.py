@@ -221,7 +221,7 @@ class MultiAgentCritic(nn.Module):
         self.register_buffer("row_index", rows, persistent=False)  # [n_agents, in_features] or None
         self.register_buffer("row_scale", scale, persistent=False)  # [n_agents, in_features, 1] or None
         if rows is not None:  # the four blocks
-            in_features = 2 * (max(agent_layout.obs_sizes) + max_actions)
+            in_features = 2 * (self.own_action_start + max_actions)
             fan_in = [in_features + (n_agents if shared else 0)] * n_nets
         self.input_layer = StackedLinear(n_nets, in_features, net_arch[0], fan_in=fan_in)
         if self.input_mask is not None:
@@ -245,7 +245,7 @@ class MultiAgentCritic(nn.Module):
         :param layout: the agents' observation slices, action counts and neighbours
         :return: row indices ``[n_agents, D]`` and factors ``[n_agents, D, 1]`` over the joint input
         """
-        max_obs, max_actions = max(layout.obs_sizes), int(self.own_action_mask.shape[1])
+        max_obs, max_actions = self.own_action_start, int(self.own_action_mask.shape[1])
         in_features = layout.obs_dim + self.n_joint_actions
         rows = th.zeros(layout.n_agents, in_features, dtype=th.long)
         scale = th.zeros(layout.n_agents, in_features)

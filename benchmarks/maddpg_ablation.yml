@@ -162,3 +162,60 @@ grid4x4-entry-constant-lr:  # configs/maddpg.yml's grid4x4 entry with Table 1's 
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.0
   policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+
+grid4x4-entry-shared-critic:  # the grid4x4 entry without validation, and one critic (joint input plus agent id) for all lights
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(share_actor=True, share_critic=True)"
+
+grid4x4-entry-shared-slot-critic:  # the grid4x4 entry without validation, and one neighbourhood critic for all lights, reading each neighbour in its compass slot
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, share_critic=True)"
+
+lr-decay-explore-neighbours-validation:  # lr-decay-explore-neighbours, and the run keeps its best policy on two held-out seeds (ingolstadt21 README note)
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+grid4x4-entry-shared-slot-critic-256:  # grid4x4-entry-shared-slot-critic with a larger critic (256, 256): the one critic learns all 16 lights' values
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, share_critic=True, net_arch=dict(pi=[64, 64], qf=[256, 256]))"
+
+grid4x4-entry-critic-256:  # the grid4x4 entry without validation, with larger neighbourhood critics (256, 256)
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, net_arch=dict(pi=[64, 64], qf=[256, 256]))"
+
+grid4x4-entry-2-gradient-steps:  # the grid4x4 entry without validation, two gradient steps per decision
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  gradient_steps: 2
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"

@@ -37,6 +37,10 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         (dict(n_agents=4, neighbours=CHAIN), dict(policy_kwargs=dict(critic_input="neighbours"))),
         (dict(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN), SHARED_MEAN_FIELD),
         (dict(n_agents=3), dict(rollout_actions="greedy", exploration_fraction=0.5, exploration_initial_eps=1.0)),
+        (
+            dict(n_agents=4, neighbours=CHAIN, neighbour_slots=((1,), (3, 1), (3, 1), (3,))),
+            dict(policy_kwargs=dict(critic_input="neighbours", share_critic=True, share_actor=True)),
+        ),
     ],
     ids=[
         "separate-critics",
@@ -47,6 +51,7 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         "neighbourhood-critics",
         "shared-actors-mean-field-critic",
         "greedy-rollouts",
+        "shared-actors-slot-critic",
     ],
 )
 def test_reaches_the_optimum(env_kwargs, model_kwargs):
@@ -254,8 +259,10 @@ def test_neighbourhood_critics_refuse_what_they_cannot_do():
     with pytest.raises(ValueError, match="critic_input='neighbours' needs an env whose agent layout lists"):
         MADDPG(CueMatchingEnv(), policy_kwargs=dict(critic_input="neighbours"))
     env = CueMatchingEnv(n_agents=4, neighbours=CHAIN)
-    with pytest.raises(ValueError, match="cannot go with share_critic=True"):
-        MADDPG(env, policy_kwargs=dict(critic_input="neighbours", share_critic=True))
+    with pytest.raises(ValueError, match="neighbour_slots must give each neighbour of each agent its own slot"):
+        CueMatchingEnv(n_agents=4, neighbours=CHAIN, neighbour_slots=((0,), (1, 1), (0, 1), (0,)))
+    with pytest.raises(ValueError, match="neighbour_slots must give each neighbour"):
+        CueMatchingEnv(n_agents=4, neighbours=CHAIN, neighbour_slots=((0,), (0, 1), (0, 1)))
     with pytest.raises(ValueError, match="critic_input='mean-field' needs an env whose agent layout lists"):
         MADDPG(CueMatchingEnv(), policy_kwargs=dict(critic_input="mean-field"))
     with pytest.raises(ValueError, match="critic_input='local' is unknown: use one of joint, neighbours, mean-field"):
@@ -377,10 +384,7 @@ def test_mean_field_critics_read_their_own_and_their_neighbours_mean(share_criti
         assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
     assert critic.input_layer.weight.shape[:2] == (1 if share_critic else 4, 2 * (4 + 3))
     # the first layer reads [o_i, a_i, mean of the neighbours' o_j, mean of their a_j], zero-padded to 4 and 3
-    one_hot = th.nn.functional.one_hot(actions, 3).float()
-    padded = th.zeros(8, 4, 4)
-    for j, obs_slice in enumerate(layout.obs_slices):
-        padded[:, j, : obs_slice.stop - obs_slice.start] = obs[:, obs_slice]
+    padded, one_hot = _padded_inputs(layout, obs, actions, 4, 3)
     pre = critic._pre_activation(obs, critic.one_hot(actions))
     for i, near in enumerate(CHAIN):
         x = th.cat([padded[:, i], one_hot[:, i], padded[:, list(near)].mean(1), one_hot[:, list(near)].mean(1)], dim=1)
@@ -389,3 +393,51 @@ def test_mean_field_critics_read_their_own_and_their_neighbours_mean(share_criti
         if share_critic:
             expected = expected + critic.agent_id[0, i]
         assert th.allclose(pre[i], expected, atol=1e-5)
+
+
+def _padded_inputs(layout, obs: th.Tensor, actions: th.Tensor, max_obs: int, max_actions: int) -> tuple[th.Tensor, ...]:
+    """Each agent's observation and one-hot action, zero-padded: ``[batch, n_agents, max_obs]``, ``[..., max_actions]``."""
+    padded = th.zeros(obs.shape[0], layout.n_agents, max_obs)
+    for j, obs_slice in enumerate(layout.obs_slices):
+        padded[:, j, : obs_slice.stop - obs_slice.start] = obs[:, obs_slice]
+    return padded, th.nn.functional.one_hot(actions, max_actions).float()
+
+
+def test_a_shared_neighbourhood_critic_reads_each_neighbour_in_its_slot(tmp_path):
+    # agent 1 has its left neighbour in slot 3 and its right one in slot 1 (as west and east); agent 2 the reverse order
+    slots = ((1,), (3, 1), (3, 1), (3,))
+    env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN, neighbour_slots=slots)
+    model = MADDPG(env, seed=0, **FAST, policy_kwargs=dict(critic_input="neighbours", share_critic=True)).learn(300)
+    critic, layout = model.critic, model.agent_layout
+    assert critic.input_layer.weight.shape[:2] == (1, 5 * (4 + 3))  # own block and slots 0-3
+    obs, actions = th.rand(8, layout.obs_dim), th.tensor([[0, 1, 1, 2]] * 8)
+    padded, one_hot = _padded_inputs(layout, obs, actions, 4, 3)
+    pre = critic._pre_activation(obs, critic.one_hot(actions))
+    weight, bias = critic.input_layer.weight[0], critic.input_layer.bias[0]
+    for i, near in enumerate(CHAIN):
+        blocks = [th.zeros(8, 7) for _ in range(5)]
+        blocks[0] = th.cat([padded[:, i], one_hot[:, i]], dim=1)
+        for j, slot in zip(near, slots[i]):
+            blocks[1 + slot] = th.cat([padded[:, j], one_hot[:, j]], dim=1)
+        expected = th.cat(blocks, dim=1) @ weight + bias + critic.agent_id[0, i]
+        assert th.allclose(pre[i], expected, atol=1e-5)
+    # agent 3's action reaches only agents 2 and 3, and the actor loss's correction equals the recomputed critic
+    q = critic(obs, critic.one_hot(actions))
+    far = critic.one_hot(th.tensor([[0, 1, 1, 0]] * 8))
+    assert th.equal(critic(obs, far)[:2], q[:2]) and not th.allclose(critic(obs, far)[2:], q[2:])
+    own = th.nn.functional.one_hot(th.tensor([[1], [2], [0], [1]]).expand(4, 8), 3).float() * critic.own_action_mask.unsqueeze(
+        1
+    )
+    corrected = critic.q_with_own_actions(obs, critic.one_hot(actions), th.nn.functional.one_hot(actions.T, 3).float(), own)
+    for i, a in enumerate([1, 2, 0, 1]):
+        replaced = actions.clone()
+        replaced[:, i] = a
+        assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+    # a loaded model reads the slots it was trained with, whatever the env lists
+    model.save(tmp_path / "model.zip")
+    unslotted_env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)
+    assert th.equal(MADDPG.load(tmp_path / "model.zip", env=unslotted_env).critic(obs, critic.one_hot(actions)), q)
+    # without slots the neighbours take slots 0, 1, ... in their order
+    plain = CueMatchingEnv(n_agents=4, neighbours=CHAIN)
+    unslotted = MADDPG(plain, seed=0, policy_kwargs=dict(critic_input="neighbours", share_critic=True))
+    assert unslotted.critic.input_layer.weight.shape[1] == 3 * (3 + 3)

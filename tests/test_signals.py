@@ -238,3 +238,19 @@ def test_neighbours_are_the_lights_one_road_away_on_grid4x4(open_env) -> None:
             expected[index[b]].add(index[a])
     assert [set(n) for n in layout.neighbours] == expected
     assert sorted(len(n) for n in layout.neighbours) == [2] * 4 + [3] * 8 + [4] * 4  # corners, sides, inside
+    # each neighbour's slot is its compass direction from the junction: 0 north, 1 east, 2 south, 3 west
+    for i, (near, slots) in enumerate(zip(layout.neighbours, layout.neighbour_slots)):
+        x, y = net.getNode(layout.agent_ids[i]).getCoord()
+        for j, slot in zip(near, slots):
+            dx, dy = np.subtract(net.getNode(layout.agent_ids[j]).getCoord(), (x, y))
+            assert slot == ((0 if dy > 0 else 2) if abs(dy) > abs(dx) else (1 if dx > 0 else 3))
+
+
+def test_compass_slots_give_each_neighbour_its_own_slot() -> None:
+    from sb3_maddpg.envs.signals import compass_slots
+
+    positions = np.array([[0, 0], [0, 10], [10, 0], [0, -10], [-10, 0], [3, 10], [10, 1]])
+    # north, east, south, west; nothing to place
+    assert compass_slots(positions, ((1, 2, 3, 4), ())) == ((0, 1, 2, 3), ())
+    # two lights to the north and two to the east: the one nearer each axis keeps it, the others take 4 and 5
+    assert compass_slots(positions, ((5, 1, 6, 2),)) == ((5, 0, 4, 1),)

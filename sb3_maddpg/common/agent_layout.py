@@ -24,12 +24,17 @@ class AgentLayout:
     :param neighbours: for each agent, the indices of the agents it interacts with (e.g. the lights
         it feeds or is fed by), or None if the env does not say; not part of equality, so that models
         saved before this field existed still match their env
+    :param neighbour_slots: for each agent, the input slot of each of its neighbours (in the order of
+        ``neighbours``; e.g. the compass direction it lies in), so that a critic shared by all agents
+        reads the same kind of neighbour in the same place; None: the neighbours' order. Not part of
+        equality either
     """
 
     agent_ids: tuple[str, ...]
     obs_slices: tuple[slice, ...]
     n_actions: tuple[int, ...]
     neighbours: tuple[tuple[int, ...], ...] | None = field(default=None, compare=False)
+    neighbour_slots: tuple[tuple[int, ...], ...] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         if not (len(self.agent_ids) == len(self.obs_slices) == len(self.n_actions)):
@@ -47,6 +52,26 @@ class AgentLayout:
             raise ValueError(
                 f"AgentLayout: neighbours must list, per agent, other agents' indices (each once), got {self.neighbours}"
             )
+        slots = self.neighbour_slots
+        if slots is not None and (
+            self.neighbours is None
+            or [len(s) for s in slots] != [len(near) for near in self.neighbours]
+            or any(k < 0 for s in slots for k in s)
+            or any(len(set(s)) != len(s) for s in slots)
+        ):
+            raise ValueError(
+                "AgentLayout: neighbour_slots must give each neighbour of each agent its own slot (a distinct "
+                f"index >= 0, in the order of neighbours), got {slots} for the neighbours {self.neighbours}"
+            )
+
+    def slots_of(self, agent: int) -> tuple[int, ...]:
+        """The input slot of each of ``agent``'s neighbours: ``neighbour_slots``, or 0, 1, ... in their order.
+
+        :param agent: the agent's index
+        """
+        if self.neighbour_slots is not None:
+            return self.neighbour_slots[agent]
+        return tuple(range(len(self.neighbours[agent]))) if self.neighbours is not None else ()
 
     @classmethod
     def from_sizes(
@@ -55,6 +80,7 @@ class AgentLayout:
         obs_sizes: list[int],
         n_actions: list[int],
         neighbours: tuple[tuple[int, ...], ...] | None = None,
+        neighbour_slots: tuple[tuple[int, ...], ...] | None = None,
     ) -> AgentLayout:
         """Build a layout whose agents' observations are concatenated back to back.
 
@@ -62,10 +88,11 @@ class AgentLayout:
         :param obs_sizes: the observation size of each agent
         :param n_actions: the number of discrete actions of each agent
         :param neighbours: per agent, the indices of its neighbours (None: unknown)
+        :param neighbour_slots: per agent, the input slot of each neighbour (None: their order)
         """
         bounds = np.concatenate([[0], np.cumsum(obs_sizes)]).astype(int)
         slices = tuple(slice(int(a), int(b)) for a, b in itertools.pairwise(bounds))
-        return cls(tuple(agent_ids), slices, tuple(int(n) for n in n_actions), neighbours)
+        return cls(tuple(agent_ids), slices, tuple(int(n) for n in n_actions), neighbours, neighbour_slots)
 
     @property
     def n_agents(self) -> int:

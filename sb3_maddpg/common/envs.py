@@ -30,6 +30,8 @@ class CueMatchingEnv(gym.Env):
     :param episode_length: steps per episode (then truncated)
     :param bonus: team bonus when every agent matches its cue
     :param neighbours: per agent, the indices of its neighbours (for neighbourhood critics); None: not given
+    :param neighbour_slots: per agent, the input slot of each neighbour (for a shared neighbourhood
+        critic); None: their order
     """
 
     metadata: dict[str, Any] = {"render_modes": []}
@@ -42,6 +44,7 @@ class CueMatchingEnv(gym.Env):
         episode_length: int = 10,
         bonus: float = 1.0,
         neighbours: Sequence[Sequence[int]] | None = None,
+        neighbour_slots: Sequence[Sequence[int]] | None = None,
     ) -> None:
         self.n_actions = self._per_agent(n_actions, n_agents, "n_actions")
         self.n_distractors = self._per_agent(n_distractors, n_agents, "n_distractors")
@@ -49,8 +52,9 @@ class CueMatchingEnv(gym.Env):
         self.bonus = bonus
         obs_sizes = [a + d for a, d in zip(self.n_actions, self.n_distractors)]
         near = None if neighbours is None else tuple(tuple(int(j) for j in n) for n in neighbours)
+        slots = None if neighbour_slots is None else tuple(tuple(int(k) for k in n) for n in neighbour_slots)
         ids = [f"agent_{i}" for i in range(n_agents)]
-        self.agent_layout = AgentLayout.from_sizes(ids, obs_sizes, list(self.n_actions), near)
+        self.agent_layout = AgentLayout.from_sizes(ids, obs_sizes, list(self.n_actions), near, slots)
         self.observation_space = gym.spaces.Box(0.0, 1.0, shape=(sum(obs_sizes),), dtype=np.float32)
         self.action_space = gym.spaces.MultiDiscrete(list(self.n_actions))
         self._cues = np.zeros(n_agents, dtype=np.int64)

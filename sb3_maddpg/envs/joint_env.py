@@ -34,7 +34,11 @@ class JointTrafficEnv(gym.Env):
         agents = parallel_env.possible_agents
         obs_spaces = [parallel_env.observation_space(a) for a in agents]
         self.agent_layout = AgentLayout.from_sizes(
-            agents, [s.shape[0] for s in obs_spaces], [parallel_env.action_space(a).n for a in agents], parallel_env.neighbours
+            agents,
+            [s.shape[0] for s in obs_spaces],
+            [parallel_env.action_space(a).n for a in agents],
+            parallel_env.neighbours,
+            parallel_env.neighbour_slots,
         )
         self.observation_space = gym.spaces.Box(
             np.concatenate([s.low for s in obs_spaces]), np.concatenate([s.high for s in obs_spaces]), dtype=np.float32

@@ -125,3 +125,46 @@ def neighbour_lights(api: Any, layouts: tuple[SignalLayout, ...], max_hops: int 
         for j in found:
             near[j].add(i)
     return tuple(tuple(sorted(found)) for found in near)
+
+
+def neighbour_directions(
+    api: Any, layouts: tuple[SignalLayout, ...], neighbours: tuple[tuple[int, ...], ...]
+) -> tuple[tuple[int, ...], ...]:
+    """The compass slot of each light's neighbours (:func:`compass_slots`), a light's position being
+    the mean end point of its incoming lanes (where they meet the junction).
+
+    :param api: a started simulation's API (libsumo or a traci connection)
+    :param layouts: the lights, in agent order
+    :param neighbours: per light, the indices of its neighbours (:func:`neighbour_lights`)
+    :return: per light, one slot per neighbour, in the order of ``neighbours``
+    """
+    positions = np.array([np.mean([api.lane.getShape(lane)[-1] for lane in layout.in_lanes], axis=0) for layout in layouts])
+    return compass_slots(positions, neighbours)
+
+
+def compass_slots(positions: np.ndarray, neighbours: tuple[tuple[int, ...], ...]) -> tuple[tuple[int, ...], ...]:
+    """Slot 0, 1, 2 or 3 for a neighbour north, east, south or west of a point (the quarter its bearing falls in).
+
+    Of two neighbours in one quarter, the one nearer the quarter's axis keeps it and the other takes
+    the next free slot from 4 on, so every neighbour has its own slot. A critic shared by all lights
+    then reads, for instance, the light to the north in the same inputs on every intersection of a grid.
+
+    :param positions: ``[n, 2]`` x (east) and y (north) of every point
+    :param neighbours: per point, the indices of its neighbours
+    :return: per point, one slot per neighbour, in the order of ``neighbours``
+    """
+    slots = []
+    for i, near in enumerate(neighbours):
+        dx, dy = (positions[list(near)] - positions[i]).T.reshape(2, -1)
+        bearing = np.degrees(np.arctan2(dx, dy)) % 360.0  # 0 north (+y), 90 east
+        quarter = ((bearing + 45.0) % 360.0 // 90.0).astype(int)
+        off_axis = np.abs((bearing - 90.0 * quarter + 180.0) % 360.0 - 180.0)
+        mine: dict[int, int] = {}
+        extra = 4
+        for k in np.argsort(off_axis, kind="stable"):
+            if int(quarter[k]) not in mine.values():
+                mine[int(k)] = int(quarter[k])
+            else:
+                mine[int(k)], extra = extra, extra + 1
+        slots.append(tuple(mine[k] for k in range(len(near))))
+    return tuple(slots)

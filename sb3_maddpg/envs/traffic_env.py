@@ -18,7 +18,7 @@ from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWar
 from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction, observation_space
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
-from sb3_maddpg.envs.signals import SignalLayout, neighbour_lights, yellow_state
+from sb3_maddpg.envs.signals import SignalLayout, neighbour_directions, neighbour_lights, yellow_state
 from sb3_maddpg.envs.sumo import SIMULATION_FAILURES, Simulation, libsumo_in_use
 
 VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
@@ -56,8 +56,8 @@ def _structure_args(args: list[str]) -> tuple[str, ...]:
 @functools.cache
 def _read_signals(
     args: tuple[str, ...], backend: str, name: str
-) -> tuple[tuple[SignalLayout, ...], tuple[tuple[int, ...], ...]]:
-    """Every traffic light's structure and which lights neighbour which, read with a short-lived simulation (cached)."""
+) -> tuple[tuple[SignalLayout, ...], tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
+    """Every light's structure, which lights neighbour which and in which direction (read once with a short simulation)."""
     # A probe must not replace a running libsumo simulation of this process: use a subprocess then.
     sim = Simulation(list(args), backend="traci" if backend == "libsumo" and libsumo_in_use() else backend, name=name)
     api = sim.start()
@@ -66,7 +66,8 @@ def _read_signals(
         if not tls_ids:
             raise ScenarioError(f"{name} has no traffic lights: nothing to control")
         layouts = tuple(SignalLayout.from_sumo(api, tls) for tls in tls_ids)
-        return layouts, neighbour_lights(api, layouts)
+        neighbours = neighbour_lights(api, layouts)
+        return layouts, neighbours, neighbour_directions(api, layouts, neighbours)
     finally:
         sim.close()
 
@@ -81,7 +82,9 @@ class TrafficSignalEnv(ParallelEnv):
     the agent's choice is ignored. See :mod:`sb3_maddpg.envs.observations` and
     :mod:`sb3_maddpg.envs.rewards` for what agents see and get. ``neighbours`` lists, per agent,
     the agents whose traffic reaches it or that its traffic reaches (see
-    :func:`~sb3_maddpg.envs.signals.neighbour_lights`): what MADDPG's neighbourhood critics read.
+    :func:`~sb3_maddpg.envs.signals.neighbour_lights`): what MADDPG's neighbourhood critics read;
+    ``neighbour_slots`` gives each neighbour its compass direction
+    (:func:`~sb3_maddpg.envs.signals.neighbour_directions`), where a shared critic reads it.
 
     :param net_file: the SUMO network (.net.xml)
     :param route_file: the demand: one route file or a list of them
@@ -193,7 +196,9 @@ class TrafficSignalEnv(ParallelEnv):
             *("--time-to-teleport", str(time_to_teleport), "--no-step-log", "true", "--no-warnings", "true"),
             *map(str, sumo_args),
         ]
-        self.signals, self.neighbours = _read_signals(_structure_args(self._base_args), backend, self.name)
+        self.signals, self.neighbours, self.neighbour_slots = _read_signals(
+            _structure_args(self._base_args), backend, self.name
+        )
         self.possible_agents = [s.tls_id for s in self.signals]
         self.agents: list[str] = []
         self._observation_spaces = {s.tls_id: observation_space(observation, s) for s in self.signals}

@@ -218,14 +218,16 @@ class MADDPG(OffPolicyAlgorithm):
                     "use the env (network) the model was trained on"
                 )
             if saved is not None and saved.neighbours is not None:
-                # Neighbourhood critics were trained on the saved neighbours: they must stay.
+                # Neighbourhood critics were trained on the saved neighbours (and slots): they must stay.
                 other = env_layout.neighbours not in (None, saved.neighbours)
                 if self.policy_kwargs.get("critic_input", "joint") != "joint" and other:
                     raise ValueError(
                         f"the model's critics read the neighbours {saved.neighbours}, the env lists {env_layout.neighbours}: "
                         "use the env (network and SUMO version) the model was trained on"
                     )
-                env_layout = dataclasses.replace(env_layout, neighbours=saved.neighbours)
+                env_layout = dataclasses.replace(
+                    env_layout, neighbours=saved.neighbours, neighbour_slots=saved.neighbour_slots
+                )
             self.agent_layout = env_layout
         if self.replay_buffer_class is None:
             self.replay_buffer_class = MultiAgentReplayBuffer

@@ -146,7 +146,11 @@ class MultiAgentCritic(nn.Module):
     With ``inputs="neighbours"`` critic i reads only its own and its neighbours' observations and
     actions (``agent_layout.neighbours``; for traffic, the lights it feeds or is fed by): its first
     layer's weights on the other inputs are held at zero by a fixed mask, which keeps the stacked
-    batched layout and the correction above.
+    batched layout and the correction above. With ``shared=True`` as well, the one critic reads
+    blocks: its agent's observation and action, then one block per neighbour slot
+    (``agent_layout.neighbour_slots``, for traffic the compass direction: the light to the north
+    always in the same inputs), zero where an agent has no neighbour in a slot. It learns from every
+    agent's samples and still tells its neighbours apart.
 
     With ``inputs="mean-field"`` critic i reads its own observation and action and the mean of its
     neighbours' observations and (one-hot) actions, Q_i(o_i, a_i, mean_j o_j, mean_j a_j) (the mean
@@ -163,7 +167,7 @@ class MultiAgentCritic(nn.Module):
     :param activation_fn: activation of the hidden layers
     :param shared: one critic for all agents, with an agent-id input
     :param inputs: ``"joint"`` (every agent's observation and action, the paper's), ``"neighbours"``
-        or ``"mean-field"``
+        (with ``shared``: each neighbour in its slot) or ``"mean-field"``
     """
 
     def __init__(
@@ -179,8 +183,6 @@ class MultiAgentCritic(nn.Module):
             raise ValueError("the critic needs at least one hidden layer (net_arch)")
         if inputs not in CRITIC_INPUTS:
             raise ValueError(f"critic_input={inputs!r} is unknown: use one of {', '.join(CRITIC_INPUTS)}")
-        if inputs == "neighbours" and shared:
-            raise ValueError("critic_input='neighbours' needs one critic per agent: it cannot go with share_critic=True")
         if inputs != "joint" and agent_layout.neighbours is None:
             raise ValueError(
                 f"critic_input={inputs!r} needs an env whose agent layout lists each agent's neighbours "
@@ -205,7 +207,7 @@ class MultiAgentCritic(nn.Module):
         )
         fan_in = [in_features + (n_agents if shared else 0)] * n_nets
         mask = None
-        if inputs == "neighbours":
+        if inputs == "neighbours" and not shared:
             mask = th.zeros(n_agents, in_features, dtype=th.bool)
             ends = th.cumsum(n_actions, 0)
             for i, near in enumerate(agent_layout.neighbours or ()):
@@ -215,13 +217,17 @@ class MultiAgentCritic(nn.Module):
             fan_in = mask.sum(1).tolist()
         # [n_agents, in_features, 1] or None; rebuilt from the layout when a model loads
         self.register_buffer("input_mask", None if mask is None else mask.unsqueeze(-1).float(), persistent=False)
-        # mean-field first-layer rows: own observation, own action (from own_action_start), neighbours' means
+        # block-wise first-layer rows (mean-field, shared neighbours): a block is an observation
+        # (max_obs rows) and an action (max_actions rows); block 0 is the agent's own, so its own
+        # action starts at own_action_start
         self.own_action_start = max(agent_layout.obs_sizes)
-        rows, scale = (None, None) if inputs != "mean-field" else self._mean_field_rows(agent_layout)
+        blocks = self._blocks(agent_layout, inputs, shared)
+        rows, scale = (None, None) if blocks is None else self._block_rows(agent_layout, blocks)
         self.register_buffer("row_index", rows, persistent=False)  # [n_agents, in_features] or None
         self.register_buffer("row_scale", scale, persistent=False)  # [n_agents, in_features, 1] or None
-        if rows is not None:  # the four blocks
-            in_features = 2 * (self.own_action_start + max_actions)
+        if blocks is not None:
+            n_blocks = 1 + max((b for agent in blocks for _, b, _ in agent), default=1)
+            in_features = n_blocks * (self.own_action_start + max_actions)
             fan_in = [in_features + (n_agents if shared else 0)] * n_nets
         self.input_layer = StackedLinear(n_nets, in_features, net_arch[0], fan_in=fan_in)
         if self.input_mask is not None:
@@ -235,36 +241,52 @@ class MultiAgentCritic(nn.Module):
             StackedLinear(n_nets, net_arch[-1], 1),
         )
 
-    def _mean_field_rows(self, layout: AgentLayout) -> tuple[th.Tensor, th.Tensor]:
+    @staticmethod
+    def _blocks(layout: AgentLayout, inputs: str, shared: bool) -> list[list[tuple[int, int, float]]] | None:
+        """Per agent, which agents' inputs go to which first-layer block, with which factor; None: no blocks.
+
+        Block 0 is the agent's own. Mean-field: its n neighbours' means in block 1 (factor 1/n).
+        Shared neighbours: the neighbour in slot s in block 1 + s (factor 1).
+
+        :param layout: the agents' neighbours and their slots
+        :param inputs: the critic input
+        :param shared: one critic for all agents
+        """
+        if inputs == "mean-field":
+            return [[(i, 0, 1.0), *((j, 1, 1.0 / len(near)) for j in near)] for i, near in enumerate(layout.neighbours or ())]
+        if inputs == "neighbours" and shared:
+            return [
+                [(i, 0, 1.0), *((j, 1 + slot, 1.0) for j, slot in zip(near, layout.slots_of(i)))]
+                for i, near in enumerate(layout.neighbours or ())
+            ]
+        return None
+
+    def _block_rows(self, layout: AgentLayout, blocks: list[list[tuple[int, int, float]]]) -> tuple[th.Tensor, th.Tensor]:
         """Which first-layer row each joint input of each agent's critic uses, and its factor.
 
-        Rows: own observation (``max_obs``), own action (``max_actions``), then the neighbours' mean
-        observation and mean action; factor 1 on the agent's own inputs, 1/n on each of its n
-        neighbours' inputs and 0 elsewhere.
+        Block b holds the rows ``b * (max_obs + max_actions)`` on: an observation, then an action
+        (zero-padded to the largest); inputs an agent's critic does not read get factor 0.
 
-        :param layout: the agents' observation slices, action counts and neighbours
+        :param layout: the agents' observation slices and action counts
+        :param blocks: per agent, ``(agent j, block, factor)`` triples (:meth:`_blocks`)
         :return: row indices ``[n_agents, D]`` and factors ``[n_agents, D, 1]`` over the joint input
         """
         max_obs, max_actions = self.own_action_start, int(self.own_action_mask.shape[1])
         in_features = layout.obs_dim + self.n_joint_actions
         rows = th.zeros(layout.n_agents, in_features, dtype=th.long)
         scale = th.zeros(layout.n_agents, in_features)
-
-        def block(i: int, j: int, obs_row: int, action_row: int, factor: float) -> None:
-            obs, start = layout.obs_slices[j], layout.obs_dim + int(self.action_offsets[j])
-            actions = slice(start, start + layout.n_actions[j])
-            rows[i, obs] = obs_row + th.arange(obs.stop - obs.start)
-            rows[i, actions] = action_row + th.arange(layout.n_actions[j])
-            scale[i, obs] = scale[i, actions] = factor
-
-        for i, near in enumerate(layout.neighbours or ()):
-            block(i, i, 0, max_obs, 1.0)
-            for j in near:
-                block(i, j, max_obs + max_actions, 2 * max_obs + max_actions, 1.0 / len(near))
+        for i, agent in enumerate(blocks):
+            for j, block, factor in agent:
+                obs_row = block * (max_obs + max_actions)
+                obs, start = layout.obs_slices[j], layout.obs_dim + int(self.action_offsets[j])
+                actions = slice(start, start + layout.n_actions[j])
+                rows[i, obs] = obs_row + th.arange(obs.stop - obs.start)
+                rows[i, actions] = obs_row + max_obs + th.arange(layout.n_actions[j])
+                scale[i, obs] = scale[i, actions] = factor
         return rows, scale.unsqueeze(-1)
 
     def _input_weight(self) -> th.Tensor:
-        """The first layer's weights on the joint input: ``[n_nets, D, H]``, or ``[n_agents, D, H]`` (mean-field)."""
+        """The first layer's weights on the joint input: ``[n_nets, D, H]``, or ``[n_agents, D, H]`` (blocks)."""
         weight = self.input_layer.weight
         if self.row_index is not None:
             return weight[self.net_of_agent.unsqueeze(1), self.row_index] * self.row_scale
@@ -305,7 +327,7 @@ class MultiAgentCritic(nn.Module):
         """
         if self.row_index is None:
             rows = self.input_layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_rows]
-        else:  # mean-field: every agent's own-action block
+        else:  # blocks: every agent's own-action block
             start = self.own_action_start
             rows = self.input_layer.weight[self.net_of_agent, start : start + self.own_action_mask.shape[1]]
         rows = rows * self.own_action_mask.unsqueeze(-1)  # [n_agents, max_actions, H]
@@ -328,7 +350,8 @@ class MADDPGPolicy(BasePolicy):
         (parameter sharing); execution stays decentralized
     :param share_critic: one critic with an agent-id input for all agents instead of one per agent
     :param critic_input: what each critic reads: ``"joint"`` (every agent's observation and action,
-        the paper's), ``"neighbours"`` (its own and its neighbours', from the env's agent layout) or
+        the paper's), ``"neighbours"`` (its own and its neighbours', from the env's agent layout; with
+        ``share_critic``, each neighbour in its slot, for traffic its compass direction) or
         ``"mean-field"`` (its own and its neighbours' mean, see :class:`MultiAgentCritic`)
     :param optimizer_class: optimizer of actors and critics (one over all stacked agents,
         element-wise equivalent to one per agent for Adam)

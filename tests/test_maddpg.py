@@ -355,6 +355,19 @@ def test_shared_batch_norm_takes_statistics_over_every_agent_of_a_network():
     assert th.equal(norm.running_var[0], before)
 
 
+def _assert_own_action_correction(critic, obs: th.Tensor, actions: th.Tensor, replacements: list[int]) -> None:
+    """The actor loss's corrected critic equals the critic recomputed with agent i's action replaced by ``replacements[i]``."""
+    max_actions = critic.own_action_mask.shape[1]
+    own = th.nn.functional.one_hot(th.tensor(replacements).view(-1, 1).expand(-1, obs.shape[0]), max_actions).float()
+    own = own * critic.own_action_mask.unsqueeze(1)
+    buffer_own = th.nn.functional.one_hot(actions.T, max_actions).float()
+    corrected = critic.q_with_own_actions(obs, critic.one_hot(actions), buffer_own, own)
+    for i, a in enumerate(replacements):
+        replaced = actions.clone()
+        replaced[:, i] = a
+        assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+
+
 @pytest.mark.parametrize("share_critic", [False, True])
 def test_mean_field_critics_read_their_own_and_their_neighbours_mean(share_critic):
     env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)
@@ -373,15 +386,7 @@ def test_mean_field_critics_read_their_own_and_their_neighbours_mean(share_criti
     far = critic.one_hot(th.tensor([[0, 1, 1, 0]] * 8))  # agent 3's action: only agents 2 and 3 read it
     assert th.equal(critic(obs, far)[:2], q[:2]) and not th.allclose(critic(obs, far)[2:], q[2:])
     # the actor loss's corrected pre-activation equals the critic on the replaced joint action
-    own = th.nn.functional.one_hot(th.tensor([[1], [2], [0], [1]]).expand(4, 8), 3).float() * critic.own_action_mask.unsqueeze(
-        1
-    )
-    buffer_own = th.nn.functional.one_hot(actions.T, 3).float()
-    corrected = critic.q_with_own_actions(obs, critic.one_hot(actions), buffer_own, own)
-    for i, a in enumerate([1, 2, 0, 1]):
-        replaced = actions.clone()
-        replaced[:, i] = a
-        assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+    _assert_own_action_correction(critic, obs, actions, [1, 2, 0, 1])
     assert critic.input_layer.weight.shape[:2] == (1 if share_critic else 4, 2 * (4 + 3))
     # the first layer reads [o_i, a_i, mean of the neighbours' o_j, mean of their a_j], zero-padded to 4 and 3
     padded, one_hot = _padded_inputs(layout, obs, actions, 4, 3)
@@ -425,14 +430,7 @@ def test_a_shared_neighbourhood_critic_reads_each_neighbour_in_its_slot(tmp_path
     q = critic(obs, critic.one_hot(actions))
     far = critic.one_hot(th.tensor([[0, 1, 1, 0]] * 8))
     assert th.equal(critic(obs, far)[:2], q[:2]) and not th.allclose(critic(obs, far)[2:], q[2:])
-    own = th.nn.functional.one_hot(th.tensor([[1], [2], [0], [1]]).expand(4, 8), 3).float() * critic.own_action_mask.unsqueeze(
-        1
-    )
-    corrected = critic.q_with_own_actions(obs, critic.one_hot(actions), th.nn.functional.one_hot(actions.T, 3).float(), own)
-    for i, a in enumerate([1, 2, 0, 1]):
-        replaced = actions.clone()
-        replaced[:, i] = a
-        assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+    _assert_own_action_correction(critic, obs, actions, [1, 2, 0, 1])
     # a loaded model reads the slots it was trained with, whatever the env lists
     model.save(tmp_path / "model.zip")
     unslotted_env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)

@@ -159,12 +159,12 @@ def compass_slots(positions: np.ndarray, neighbours: tuple[tuple[int, ...], ...]
         bearing = np.degrees(np.arctan2(dx, dy)) % 360.0  # 0 north (+y), 90 east
         quarter = ((bearing + 45.0) % 360.0 // 90.0).astype(int)
         off_axis = np.abs((bearing - 90.0 * quarter + 180.0) % 360.0 - 180.0)
-        mine: dict[int, int] = {}
-        extra = 4
+        slot, taken, extra = [0] * len(near), set(), 4
         for k in np.argsort(off_axis, kind="stable"):
-            if int(quarter[k]) not in mine.values():
-                mine[int(k)] = int(quarter[k])
+            if quarter[k] in taken:
+                slot[k], extra = extra, extra + 1
             else:
-                mine[int(k)], extra = extra, extra + 1
-        slots.append(tuple(mine[k] for k in range(len(near))))
+                slot[k] = int(quarter[k])
+                taken.add(slot[k])
+        slots.append(tuple(slot))
     return tuple(slots)

@@ -80,3 +80,15 @@ sb3_maddpg/paper-standin-v0:
   critic_loss: huber
   env_kwargs:
     delta_time: 10
+
+sb3_maddpg/ingolstadt21-v0:
+  # RESCO's settings, and the lights see 200 m along their lanes (the scenario's detection_range:
+  # half of its incoming lanes are under 24 m); 30 episodes of 360 decisions (10 s). Random actions
+  # falling from 1 to 0 over 80% of the run; each critic reads its neighbourhood (README "Tuning MADDPG")
+  n_timesteps: 10800
+  policy: MlpPolicy
+  learning_starts: 360
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours')"

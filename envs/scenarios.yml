@@ -2,7 +2,7 @@
 # `sumo-rl:<path>` for the files that the installed sumo-rl package ships (the RESCO benchmark
 # networks of Ault & Sharon, NeurIPS 2021 Datasets & Benchmarks; not copied here).
 # `preset` is the default of delta_time / yellow_time / min_green (see sb3_maddpg/envs/scenarios.py);
-# `presets` overrides a preset on one network.
+# `presets` overrides a preset's settings (or adds env settings) on one network.
 
 tiny:
   description: generated 2x2 grid, 4 signals, 5 minutes of demand (for tests)
@@ -57,6 +57,8 @@ ingolstadt1:
   begin: 57600
   end: 61200
   preset: resco
+  presets:
+    resco: {detection_range: 200}  # most incoming lanes are short: the lights see 200 m (README "The environment")
 
 ingolstadt7:
   description: Ingolstadt (DE), 7 signals, real demand 16:00-17:00
@@ -66,6 +68,8 @@ ingolstadt7:
   begin: 57600
   end: 61200
   preset: resco
+  presets:
+    resco: {detection_range: 200}  # most incoming lanes are short: the lights see 200 m (README "The environment")
 
 ingolstadt21:
   description: Ingolstadt (DE), 21 heterogeneous signals, real demand 16:00-17:00
@@ -75,6 +79,8 @@ ingolstadt21:
   begin: 57600
   end: 61200
   preset: resco
+  presets:
+    resco: {detection_range: 200}  # most incoming lanes are short: the lights see 200 m (README "The environment")
 
 grid4x4:
   description: synthetic 4x4 grid, 16 signals, 1 hour of demand

@@ -254,3 +254,70 @@ def test_compass_slots_give_each_neighbour_its_own_slot() -> None:
     assert compass_slots(positions, ((1, 2, 3, 4), ())) == ((0, 1, 2, 3), ())
     # two lights to the north and two to the east: the one nearer each axis keeps it, the others take 4 and 5
     assert compass_slots(positions, ((5, 1, 6, 2),)) == ((5, 0, 4, 1),)
+
+
+def test_extend_lane_walks_until_the_reach() -> None:
+    from sb3_maddpg.envs.signals import extend_lane
+
+    # a <- b <- c and b <- d (upstream walks); lengths in metres; x <-> y is a loop
+    length = {"a": 10.0, "b": 20.0, "c": 50.0, "d": 5.0, "x": 1.0, "y": 1.0}
+    before = {"a": ["b"], "b": ["c", "d"], "x": ["y"], "y": ["x"]}
+    assert extend_lane("a", 5.0, length, before, set()) == ("a",)  # long enough alone
+    assert extend_lane("a", 25.0, length, before, set()) == ("a", "b")  # 30 m covered after b
+    assert extend_lane("a", 35.0, length, before, set()) == ("a", "b", "c", "d")
+    assert extend_lane("a", 35.0, length, before, {"b"}) == ("a", "b")  # b is entered but not gone on from
+    assert extend_lane("a", 35.0, length, before, {"a"}) == ("a",)  # nor from the start
+    assert extend_lane("x", 100.0, length, before, set()) == ("x", "y")  # each lane once
+
+
+@pytest.mark.parametrize("reach", [0.0, 200.0])
+def test_detection_range_reads_the_lanes_before_short_ones(open_parallel, reach: float) -> None:
+    """cologne8 has incoming lanes down to 13 m: with a 200 m range each is read together with the
+    lanes upstream of it (sumolib's connections), never past another light, and its readings are
+    SUMO's sums over those lanes."""
+    import sumolib
+
+    from sb3_maddpg.envs.scenarios import get_scenario
+
+    env = open_parallel("cologne8", detection_range=reach)
+    net = sumolib.net.readNet(str(get_scenario("cologne8").net_file))
+    signalized = {conn[0].getID() for tls in net.getTrafficLights() for conn in tls.getConnections()}  # lanes a light controls
+    in_lanes = [lane for s in env.signals for lane in s.in_lanes]
+    extended = 0
+    for lane in in_lanes:
+        read = env.lanes_read[lane]
+        assert read[0] == lane
+        if reach == 0 or net.getLane(lane).getLength() >= reach:
+            assert read == (lane,)
+            continue
+        extended += len(read) > 1
+        for x in read[1:]:  # each lane read feeds one read before it, and no other light controls it
+            assert x not in signalized
+            assert any(c.getToLane().getID() in read and c.getDirection() != "t" for c in net.getLane(x).getOutgoing())
+    assert extended >= (4 if reach else 0)
+    for s in env.signals:  # an approach holds the vehicles of all its lanes
+        lengths = [sum(net.getLane(x).getLength() for x in env.lanes_read[lane]) for lane in s.in_lanes]
+        np.testing.assert_allclose(s.lane_capacity, np.maximum(np.array(lengths) / VEHICLE_SPACE_M, 1.0), rtol=1e-5)
+    env.reset(seed=0)
+    for _ in range(30):
+        env.step({a: 0 for a in env.agents})
+    readings = env.last_readings
+    for i, lane in enumerate(env.lanes):
+        members = env.lanes_read[lane]
+        assert readings.vehicles[i] == sum(libsumo.lane.getLastStepVehicleNumber(x) for x in members)
+        assert readings.halting[i] == sum(libsumo.lane.getLastStepHaltingNumber(x) for x in members)
+    assert readings.vehicles.sum() > 0
+
+
+def test_ingolstadt_lights_see_past_their_short_lanes(open_parallel) -> None:
+    """gneJ143's first incoming lane is 0.9 m long: its queue stands on the edge before it, which the
+    light reads by the scenario's default (200 m under the resco preset)."""
+    env = open_parallel("ingolstadt21")
+    assert env.detection_range == 200
+    (gne_j143,) = [s for s in env.signals if s.tls_id == "gneJ143"]
+    assert gne_j143.in_lanes[0] == "10425609#1_1"
+    assert env.lanes_read["10425609#1_1"][:2] == ("10425609#1_1", "10425609#0_1")
+    assert gne_j143.lane_capacity[0] > 5
+    env.close()
+    alone = open_parallel("ingolstadt21", preset="paper")
+    assert alone.detection_range == 0 and all(read == (lane,) for lane, read in alone.lanes_read.items())

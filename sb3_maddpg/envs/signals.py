@@ -7,6 +7,7 @@ state built from the two green states.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence, Set
 from dataclasses import dataclass
 from typing import Any
 
@@ -92,8 +93,19 @@ class SignalLayout:
             )
             for state in greens
         )
-        capacity = np.array([max(api.lane.getLength(lane) / VEHICLE_SPACE_M, 1.0) for lane in in_lanes], dtype=np.float32)
-        return cls(tls_id, greens, in_lanes, out_lanes, capacity, movements)
+        return cls(tls_id, greens, in_lanes, out_lanes, lane_capacity(api, in_lanes), movements)
+
+
+def lane_capacity(api: Any, lanes: Sequence[str], read: Mapping[str, Sequence[str]] | None = None) -> np.ndarray:
+    """The vehicles that fit on each lane (length / 7.5 m, at least 1), or on all the lanes read for it.
+
+    :param api: a started simulation's API (libsumo or a traci connection)
+    :param lanes: the lanes
+    :param read: lane -> the lanes read for it (:func:`approach_lanes`); None: each lane alone
+    """
+    members = [read[lane] if read is not None else (lane,) for lane in lanes]
+    lengths = [sum(api.lane.getLength(x) for x in found) for found in members]
+    return np.array([max(length / VEHICLE_SPACE_M, 1.0) for length in lengths], dtype=np.float32)
 
 
 def neighbour_lights(api: Any, layouts: tuple[SignalLayout, ...], max_hops: int = 3) -> tuple[tuple[int, ...], ...]:
@@ -168,3 +180,67 @@ def compass_slots(positions: np.ndarray, neighbours: tuple[tuple[int, ...], ...]
                 taken.add(slot[k])
         slots.append(tuple(slot))
     return tuple(slots)
+
+
+def extend_lane(
+    lane: str, reach: float, length: Mapping[str, float], nexts: Mapping[str, Sequence[str]], stop: Set[str]
+) -> tuple[str, ...]:
+    """A lane and the lanes that continue it, one way, until ``reach`` metres are covered.
+
+    From ``lane``, follow ``nexts`` (the lanes before it, or after it) while the distance covered,
+    counted from the far end of ``lane``, is short of ``reach``; never go on from a lane in ``stop``
+    (a lane with a signalized link: the next light's approach ends there), ``lane`` included.
+
+    :param lane: where to start
+    :param reach: metres to cover (``lane``'s own length included)
+    :param length: every lane's length (m)
+    :param nexts: per lane, the lanes to go on to
+    :param stop: lanes not to go on from
+    :return: ``lane`` first, then the lanes reached (breadth first, each once)
+    """
+    covered, order = {lane: length[lane]}, [lane]
+    for current in order:  # grows while it is read: a breadth-first walk
+        if covered[current] >= reach or current in stop:
+            continue
+        for nxt in nexts.get(current, ()):
+            if nxt not in covered:
+                covered[nxt] = covered[current] + length[nxt]
+                order.append(nxt)
+    return tuple(order)
+
+
+def approach_lanes(api: Any, layouts: tuple[SignalLayout, ...], reach: float) -> dict[str, tuple[str, ...]]:
+    """The lanes each light reads for each of its lanes: an incoming lane with the lanes upstream of
+    it, an outgoing lane with the lanes downstream, through junctions without a light, until
+    ``reach`` metres from the junction are covered (:func:`extend_lane`).
+
+    Short lanes are common on real networks (ingolstadt21: half of the lights' incoming lanes are
+    under 24 m, some 1 m): a queue that backs up beyond one stays invisible to the light otherwise.
+
+    :param api: a started simulation's API (libsumo or a traci connection)
+    :param layouts: the lights
+    :param reach: metres (0: every lane alone)
+    :return: each incoming and outgoing lane of the lights -> the lanes read for it, itself first
+    """
+    ins = {lane for layout in layouts for lane in layout.in_lanes}
+    outs = {lane for layout in layouts for lane in layout.out_lanes}
+    if reach <= 0:
+        return {lane: (lane,) for lane in (*ins, *outs)}
+    signalized = set(ins)  # incoming lanes of every light, agents or not: their links are signalized
+    for tls in api.trafficlight.getIDList():
+        signalized |= {link[0] for group in api.trafficlight.getControlledLinks(tls) for link in group}
+    lanes = [lane for lane in api.lane.getIDList() if not lane.startswith(":")]  # ":...": inside junctions
+    length = {lane: float(api.lane.getLength(lane)) for lane in lanes}
+    # A turnaround joins the opposite direction, whose vehicles never reach the light: it is not followed.
+    after = {lane: [link[0] for link in api.lane.getLinks(lane) if link[0] in length and link[6] != "t"] for lane in lanes}
+    # Upstream, a lane with a signalized link is another light's approach: the walk never enters it.
+    before: dict[str, list[str]] = {}
+    for lane, targets in after.items():
+        for target in targets:
+            if lane not in signalized:
+                before.setdefault(target, []).append(lane)
+    read = {lane: extend_lane(lane, reach, length, before, set()) for lane in ins}
+    for lane in outs:  # downstream, the next light's incoming lane counts, what lies past its light does not
+        found = extend_lane(lane, reach, length, after, signalized)
+        read[lane] = tuple(dict.fromkeys((*read.get(lane, ()), *found)))
+    return read

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
 import subprocess
 import warnings
@@ -18,7 +19,14 @@ from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWar
 from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction, observation_space
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
-from sb3_maddpg.envs.signals import SignalLayout, neighbour_directions, neighbour_lights, yellow_state
+from sb3_maddpg.envs.signals import (
+    SignalLayout,
+    approach_lanes,
+    lane_capacity,
+    neighbour_directions,
+    neighbour_lights,
+    yellow_state,
+)
 from sb3_maddpg.envs.sumo import SIMULATION_FAILURES, Simulation, libsumo_in_use
 
 VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
@@ -55,9 +63,10 @@ def _structure_args(args: list[str]) -> tuple[str, ...]:
 
 @functools.cache
 def _read_signals(
-    args: tuple[str, ...], backend: str, name: str
-) -> tuple[tuple[SignalLayout, ...], tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
-    """Every light's structure, which lights neighbour which and in which direction (read once with a short simulation)."""
+    args: tuple[str, ...], backend: str, name: str, reach: float
+) -> tuple[tuple[SignalLayout, ...], tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...], dict[str, tuple[str, ...]]]:
+    """Every light's structure, which lights neighbour which and in which direction, and the lanes
+    read for each of theirs (read once with a short simulation)."""
     # A probe must not replace a running libsumo simulation of this process: use a subprocess then.
     sim = Simulation(list(args), backend="traci" if backend == "libsumo" and libsumo_in_use() else backend, name=name)
     api = sim.start()
@@ -67,7 +76,11 @@ def _read_signals(
             raise ScenarioError(f"{name} has no traffic lights: nothing to control")
         layouts = tuple(SignalLayout.from_sumo(api, tls) for tls in tls_ids)
         neighbours = neighbour_lights(api, layouts)
-        return layouts, neighbours, neighbour_directions(api, layouts, neighbours)
+        slots = neighbour_directions(api, layouts, neighbours)
+        read = approach_lanes(api, layouts, reach)
+        if reach > 0:
+            layouts = tuple(dataclasses.replace(s, lane_capacity=lane_capacity(api, s.in_lanes, read)) for s in layouts)
+        return layouts, neighbours, slots, read
     finally:
         sim.close()
 
@@ -111,6 +124,12 @@ class TrafficSignalEnv(ParallelEnv):
     :param time_to_teleport: SUMO's --time-to-teleport (s): a vehicle that has not moved for that long
         is teleported ahead (SUMO's remedy for gridlock); -1 disables teleporting (RESCO's setting).
         ``info["teleports"]`` counts the episode's teleports so far.
+    :param detection_range: how far (m) from its junction a light sees along its lanes, as RESCO's
+        detectors see 200 m: an incoming lane shorter than this is read together with the lanes
+        upstream of it, an outgoing lane with the lanes downstream, through junctions without a
+        light (:func:`~sb3_maddpg.envs.signals.approach_lanes`); observations, rewards and
+        max-pressure all use these sums. 0 reads each lane alone. Lanes longer than the range are
+        read whole.
     :param gridlock_cutoff: end the episode early (truncated, ``info["gridlock"] = True``, a
         :class:`SimulationWarning`) once vehicles are in the network but none has moved (speed above
         0.1 m/s) for this many simulation seconds, checked at every decision; None never cuts off
@@ -153,6 +172,7 @@ class TrafficSignalEnv(ParallelEnv):
         render_mode: str | None = None,
         sumo_seed: int | None = None,
         time_to_teleport: int = -1,
+        detection_range: float = 0.0,
         gridlock_cutoff: int | None = None,
         record_queues: bool = False,
         sumo_args: Sequence[str] = (),
@@ -176,6 +196,9 @@ class TrafficSignalEnv(ParallelEnv):
         if on_sim_error not in ON_SIM_ERROR:
             raise ScenarioError(f"unknown on_sim_error {on_sim_error!r}: use one of {', '.join(map(repr, ON_SIM_ERROR))}")
         time_to_teleport = _positive_int("time_to_teleport", time_to_teleport, -1)
+        if not isinstance(detection_range, (int, float)) or isinstance(detection_range, bool) or not detection_range >= 0:
+            raise ScenarioError(f"detection_range={detection_range!r} is invalid: it must be a distance in metres >= 0")
+        self.detection_range = float(detection_range)
         self.gridlock_cutoff = None if gridlock_cutoff is None else _positive_int("gridlock_cutoff", gridlock_cutoff, 1)
         check_sumo_files(net, routes, self.begin, self.end)
         self.route_files = routes
@@ -196,8 +219,8 @@ class TrafficSignalEnv(ParallelEnv):
             *("--time-to-teleport", str(time_to_teleport), "--no-step-log", "true", "--no-warnings", "true"),
             *map(str, sumo_args),
         ]
-        self.signals, self.neighbours, self.neighbour_slots = _read_signals(
-            _structure_args(self._base_args), backend, self.name
+        self.signals, self.neighbours, self.neighbour_slots, read = _read_signals(
+            _structure_args(self._base_args), backend, self.name, self.detection_range
         )
         self.possible_agents = [s.tls_id for s in self.signals]
         self.agents: list[str] = []
@@ -209,7 +232,15 @@ class TrafficSignalEnv(ParallelEnv):
         self._lanes = lanes
         self._in_idx = [np.array([index[lane] for lane in s.in_lanes]) for s in self.signals]
         self._out_idx = [np.array([index[lane] for lane in s.out_lanes]) for s in self.signals]
-        self._controlled = np.unique(np.concatenate(self._in_idx))
+        # SUMO is read lane by lane (raw); each of the lights' lanes sums the raw lanes read for it.
+        raw = list(dict.fromkeys([*lanes, *(x for lane in lanes for x in read[lane])]))  # lane i is raw lane i
+        raw_index = {lane: i for i, lane in enumerate(raw)}
+        self._raw_lanes = raw
+        self.lanes_read: dict[str, tuple[str, ...]] = {lane: read[lane] for lane in lanes}
+        self._members = np.array([raw_index[x] for lane in lanes for x in read[lane]])
+        self._member_starts = np.cumsum([0, *[len(read[lane]) for lane in lanes[:-1]]])
+        self._alone = len(raw) == len(lanes)  # every lane read alone: no sums needed
+        self._controlled = np.unique(np.concatenate(self._in_idx))  # the queue metric's lanes (raw = own index)
         self.lanes: tuple[str, ...] = tuple(lanes)
         self.in_lane_index, self.out_lane_index = self._in_idx, self._out_idx
         self.observe = ObservationFunction(observation, self.signals, self._in_idx, len(lanes))
@@ -314,7 +345,7 @@ class TrafficSignalEnv(ParallelEnv):
         api = self._sim.start()
         try:
             if self.backend == "traci":
-                for lane in self._lanes:
+                for lane in self._raw_lanes:
                     api.lane.subscribe(lane, list(LANE_GETTERS))
             self._reset_signal_state()
             if self.signal_control == "agents":
@@ -506,20 +537,24 @@ class TrafficSignalEnv(ParallelEnv):
         calls, which measured cheaper than libsumo's subscriptions (0.64 s against 0.76 s for a
         cologne8 episode at 5 s steps, 60 lanes, plain SUMO 0.61 s).
         """
-        api, lanes = self._api, self._lanes
+        api, lanes = self._api, self._raw_lanes
         if self.backend == "traci":
             results = [api.lane.getAllSubscriptionResults()[lane] for lane in lanes]
             return [np.array([r[var] for r in results], dtype=np.float64) for var in variables]
         return [np.fromiter(map(getattr(api.lane, LANE_GETTERS[var]), lanes), np.float64, len(lanes)) for var in variables]
 
     def _read_lanes(self) -> LaneReadings:
-        api = self._api
+        api, raw = self._api, self._raw_lanes
         vehicles, halting, waiting = self._lane_values(VEH_NUMBER, VEH_HALTING, WAITING_TIME)
-        first_wait = np.zeros(len(self._lanes))
+        first_wait = np.zeros(len(raw))
         # Only a halting vehicle has a waiting time, so lanes without one need no look-up.
         for i in np.flatnonzero(halting):
-            front = api.lane.getLastStepVehicleIDs(self._lanes[i])[-1]  # SUMO lists the front vehicle last
+            front = api.lane.getLastStepVehicleIDs(raw[i])[-1]  # SUMO lists the front vehicle last
             first_wait[i] = api.vehicle.getWaitingTime(front)
+        if not self._alone:  # a lane's readings sum those of the lanes read for it; its front waits longest
+            members, starts = self._members, self._member_starts
+            vehicles, halting, waiting = (np.add.reduceat(v[members], starts) for v in (vehicles, halting, waiting))
+            first_wait = np.maximum.reduceat(first_wait[members], starts)
         self.last_readings = LaneReadings(vehicles, halting, waiting, first_wait)
         return self.last_readings
 

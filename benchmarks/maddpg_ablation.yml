@@ -229,27 +229,6 @@ lr-decay-explore-neighbours-detection-200:  # lr-decay-explore-neighbours, and t
   env_kwargs:
     detection_range: 200
 
-lr-decay-explore-neighbours-detection-200-max-green:  # lr-decay-explore-neighbours-detection-200, and no green over 60 s (the env's max_green)
-  learning_rate: lin_1e-3
-  exploration_fraction: 0.8
-  exploration_initial_eps: 1.0
-  exploration_final_eps: 0.0
-  policy_kwargs: "dict(critic_input='neighbours')"
-  env_kwargs:
-    detection_range: 200
-    max_green: 60
-
-lr-decay-explore-neighbours-detection-200-validation:  # the ingolstadt21 entry, and the run keeps its best policy on two held-out seeds, validating every second episode from the tenth
-  learning_rate: lin_1e-3
-  exploration_fraction: 0.8
-  exploration_initial_eps: 1.0
-  exploration_final_eps: 0.0
-  policy_kwargs: "dict(critic_input='neighbours')"
-  validation:
-    seeds: [1000, 1001]
-    start: 3600
-    every: 720
-
 lr-decay-explore-neighbours-detection-200-huber:  # the ingolstadt21 entry, and the critics fit the TD error with the Huber loss (as the paper stand-in's entry)
   learning_rate: lin_1e-3
   exploration_fraction: 0.8

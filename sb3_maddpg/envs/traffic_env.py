@@ -239,7 +239,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.lanes_read: dict[str, tuple[str, ...]] = {lane: read[lane] for lane in lanes}
         self._members = np.array([raw_index[x] for lane in lanes for x in read[lane]])
         self._member_starts = np.cumsum([0, *[len(read[lane]) for lane in lanes[:-1]]])
-        self._alone = len(raw) == len(lanes)  # every lane read alone: no sums needed
+        self._alone = len(self._members) == len(lanes)  # every lane read alone: no sums needed
         self._controlled = np.unique(np.concatenate(self._in_idx))  # the queue metric's lanes (raw = own index)
         self.lanes: tuple[str, ...] = tuple(lanes)
         self.in_lane_index, self.out_lane_index = self._in_idx, self._out_idx

@@ -226,9 +226,9 @@ def approach_lanes(api: Any, layouts: tuple[SignalLayout, ...], reach: float) ->
     outs = {lane for layout in layouts for lane in layout.out_lanes}
     if reach <= 0:
         return {lane: (lane,) for lane in (*ins, *outs)}
-    signalized = set(ins)  # incoming lanes of every light, agents or not: their links are signalized
-    for tls in api.trafficlight.getIDList():
-        signalized |= {link[0] for group in api.trafficlight.getControlledLinks(tls) for link in group}
+    signalized = {  # incoming lanes of every light, agents or not: their links are signalized
+        link[0] for tls in api.trafficlight.getIDList() for group in api.trafficlight.getControlledLinks(tls) for link in group
+    }
     lanes = [lane for lane in api.lane.getIDList() if not lane.startswith(":")]  # ":...": inside junctions
     length = {lane: float(api.lane.getLength(lane)) for lane in lanes}
     # A turnaround joins the opposite direction, whose vehicles never reach the light: it is not followed.

@@ -38,6 +38,7 @@ from sb3_maddpg.checkpoint import (
 )
 from sb3_maddpg.common.utils import copy_atomic, data_dir, write_text_atomic
 from sb3_maddpg.envs.joint_env import make_env
+from sb3_maddpg.envs.scenarios import catalogue_settings, trained_settings
 from sb3_maddpg.validation import FILES as VALIDATION_FILES
 from sb3_maddpg.validation import ValidationCallback, ValidationSettings
 from sb3_maddpg.validation import remove_leftovers as remove_validation_leftovers
@@ -342,6 +343,8 @@ def train(
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
     env_kwargs, n_envs = hyperparams["env_kwargs"], hyperparams.get("n_envs", 1)
+    if checkpoint is not None:  # the catalogue's defaults the run started under, if they changed since
+        env_kwargs = trained_settings(env_kwargs, run.get("scenario_settings"), run["scenario"], scenario, None)
     venv = make_vec_env(algo, scenario, env_kwargs, n_envs, seed if checkpoint is None else checkpoint.env_seed(seed))
     # SB3 counts a timestep per VecEnv entry: one per network on the joint env, one per agent for the
     # shared baselines; n_timesteps counts network decisions, so every algorithm gets the same simulation budget.
@@ -375,6 +378,8 @@ def train(
                 "checkpoint_every": checkpoint_every,
                 "hyperparams": {k: v for k, v in hyperparams.items() if k != "policy_kwargs"},
                 "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
+                # the catalogue's defaults this run trained under: evaluation keeps them if they change later
+                "scenario_settings": catalogue_settings(scenario, env_kwargs.get("preset")),
                 "versions": versions(),
             }
             write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.metadata
 
 import numpy as np
@@ -10,8 +11,10 @@ import yaml
 
 from sb3_maddpg.common.envs import CueMatchingEnv
 from sb3_maddpg.envs.errors import ScenarioError
+from sb3_maddpg.envs.scenarios import catalogue, catalogue_settings
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.evaluation import pretrained as pretrained_module
+from sb3_maddpg.evaluation.models import model_env_kwargs
 from sb3_maddpg.maddpg import MADDPG
 from sb3_maddpg.maddpg.actors import MADDPGActors
 from sb3_maddpg.training import train
@@ -69,6 +72,21 @@ def test_exported_tiny_policy_plays_as_pretrained(tmp_path, monkeypatch, no_sumo
     assert (
         evaluate("pretrained:maddpg", "tiny", seed=5)["delay_mean"] == evaluate(str(model_path), "tiny", seed=5)["delay_mean"]
     )
+    # the run and the manifest record the catalogue's settings; if the catalogue's defaults change
+    # later (here the episode's end), both still play the episode they were trained on
+    tiny = catalogue()["tiny"]
+    settings = catalogue_settings("tiny", "resco")
+    assert manifest["scenario_settings"] == settings and settings["preset"] == "resco"
+    assert manifest["scenario_settings"]["end"] == tiny.end
+    fixed = evaluate("fixed", "tiny", seed=0)["trips_completed"]
+    monkeypatch.setitem(catalogue(), "tiny", dataclasses.replace(tiny, end=tiny.begin + 100))
+    for controller in (str(model_path), "pretrained:maddpg"):
+        assert evaluate(controller, "tiny", seed=0)["trips_completed"] == from_model["trips_completed"]
+    assert evaluate("fixed", "tiny", seed=0)["trips_completed"] < fixed  # the new default, for everything else
+    # another scenario or another preset asked for: only the run's own env_kwargs carry over
+    assert model_env_kwargs(model_path, "tiny", "resco") == settings
+    assert model_env_kwargs(model_path, "cologne8") == {"preset": "resco"}
+    assert model_env_kwargs(model_path, "tiny", "paper") == {"preset": "resco"}
 
 
 def test_damaged_manifest_is_a_clear_error(tmp_path, monkeypatch):

@@ -69,6 +69,43 @@ class Scenario:
         }
 
 
+def catalogue_settings(name: str | None, preset: str | None = None) -> dict[str, Any]:
+    """The env settings the catalogue gives a scenario under a preset, without its files: what a run
+    relies on when its env_kwargs leave them out (train records them, so that a later change of the
+    catalogue's defaults does not change how a saved model is evaluated).
+
+    :param name: the catalogue scenario, or None (your own files: {})
+    :param preset: ``"paper"``, ``"resco"``, or None for the scenario's own default
+    """
+    if name is None:
+        return {}
+    scenario = get_scenario(name)
+    settings = {k: v for k, v in scenario.env_kwargs(preset).items() if k not in ("net_file", "route_file", "name")}
+    return {"preset": preset or scenario.preset, **settings}
+
+
+def trained_settings(
+    env_kwargs: dict[str, Any],
+    recorded: dict[str, Any] | None,
+    trained_on: str | None,
+    scenario: str | None,
+    preset: str | None,
+) -> dict[str, Any]:
+    """The env settings to play a trained policy under: its run's env_kwargs over the catalogue settings
+    the run recorded, which apply only on the scenario it was trained on and under its own preset.
+
+    :param env_kwargs: the run's env_kwargs
+    :param recorded: the run's :func:`catalogue_settings` (None for runs that did not record them)
+    :param trained_on: the scenario the run trained on
+    :param scenario: the scenario it is played on
+    :param preset: the preset asked for at play time, if any
+    """
+    recorded = recorded or {}
+    if scenario != trained_on or (preset is not None and preset != recorded.get("preset")):
+        return dict(env_kwargs)
+    return {**recorded, **env_kwargs}
+
+
 def preset_settings(preset: str) -> dict[str, int]:
     """delta_time, yellow_time and min_green of a preset.
 

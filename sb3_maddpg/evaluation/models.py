@@ -8,16 +8,22 @@ import zlib
 from pathlib import Path
 from typing import Any
 
+from sb3_maddpg.envs.scenarios import trained_settings
 from sb3_maddpg.training import algo_spec, load_run_config
 
 
-def model_env_kwargs(path: str | Path) -> dict[str, Any]:
+def model_env_kwargs(path: str | Path, scenario: str | None = None, preset: str | None = None) -> dict[str, Any]:
     """The environment settings a model was trained with (from its config.yml), or {}.
 
     :param path: the model's .zip
+    :param scenario: the scenario it will play (the catalogue settings its run recorded apply on its own)
+    :param preset: the preset asked for, if any (the recorded settings apply under the run's own)
     """
     run = load_run_config(path)
-    return dict(run["hyperparams"].get("env_kwargs", {})) if run else {}
+    if run is None:
+        return {}
+    env_kwargs = run["hyperparams"].get("env_kwargs", {})
+    return trained_settings(env_kwargs, run.get("scenario_settings"), run.get("scenario"), scenario, preset)
 
 
 def load_model(path: str | Path, env: Any) -> Any:

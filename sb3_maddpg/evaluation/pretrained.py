@@ -16,6 +16,7 @@ import yaml
 
 from sb3_maddpg.common.utils import data_dir, write_text_atomic
 from sb3_maddpg.envs.errors import ScenarioError
+from sb3_maddpg.envs.scenarios import trained_settings
 
 PREFIX = "pretrained:"
 ALGOS = ("maddpg",)
@@ -70,13 +71,16 @@ def _manifest(controller: str, scenario: str | None) -> tuple[Path, dict[str, An
     return path.parent, manifest
 
 
-def pretrained_env_kwargs(controller: str, scenario: str | None) -> dict[str, Any]:
+def pretrained_env_kwargs(controller: str, scenario: str | None, preset: str | None = None) -> dict[str, Any]:
     """The env settings a shipped policy was trained under.
 
     :param controller: ``pretrained:<algo>``
     :param scenario: the catalogue scenario
+    :param preset: the preset asked for, if any (the recorded catalogue settings apply under the run's own)
     """
-    return dict(_manifest(controller, scenario)[1].get("env_kwargs", {}))
+    manifest = _manifest(controller, scenario)[1]
+    recorded = manifest.get("scenario_settings")
+    return trained_settings(manifest.get("env_kwargs", {}), recorded, manifest.get("scenario"), scenario, preset)
 
 
 def load_pretrained(controller: str, scenario: str | None, seed: int, env: Any) -> Any:
@@ -112,17 +116,25 @@ def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path |
     folder = Path(dest or pretrained_dir()) / scenario
     folder.mkdir(parents=True, exist_ok=True)
     env_kwargs: dict[str, Any] | None = None
+    recorded: dict[str, Any] | None = None
     for seed, path in sorted(models.items()):
         run = load_run_config(path) or {}
         kwargs = dict(run.get("hyperparams", {}).get("env_kwargs", {}))
-        if env_kwargs is not None and kwargs != env_kwargs:
-            raise ValueError(f"{path} was trained under env settings {kwargs}, the other seeds under {env_kwargs}")
-        env_kwargs = kwargs
+        settings = run.get("scenario_settings")
+        if env_kwargs is not None and (kwargs, settings) != (env_kwargs, recorded):
+            raise ValueError(
+                f"{path} was trained under env settings {kwargs} (catalogue: {settings}), "
+                f"the other seeds under {env_kwargs} (catalogue: {recorded})"
+            )
+        env_kwargs, recorded = kwargs, settings
         model = MADDPG.load(path, device="cpu")
         MADDPGActors.from_model(model, {"scenario": scenario, "seed": seed, "env_kwargs": kwargs}).save(
             folder / f"maddpg_seed{seed}.pt"
         )
-    info = {"scenario": scenario, "seeds": sorted(models), "env_kwargs": env_kwargs or {}, **manifest, "versions": versions()}
+    info = {"scenario": scenario, "seeds": sorted(models), "env_kwargs": env_kwargs or {}}
+    if recorded is not None:
+        info["scenario_settings"] = recorded
+    info.update(**manifest, versions=versions())
     write_text_atomic(folder / "maddpg.yml", yaml.safe_dump(info, sort_keys=False))
     exported = {f"maddpg_seed{seed}.pt" for seed in models}
     for stale in folder.glob("maddpg_seed*.pt"):  # a seed not exported again must not lie beside the others

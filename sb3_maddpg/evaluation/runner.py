@@ -80,11 +80,11 @@ def evaluate(
     """
     kwargs = dict(env_kwargs or {})
     if is_pretrained(controller):
-        kwargs = {**pretrained_env_kwargs(controller, scenario), **kwargs}  # the settings it was trained under
+        kwargs = {**pretrained_env_kwargs(controller, scenario, kwargs.get("preset")), **kwargs}  # as trained
     elif isinstance(controller, str) and controller not in CONTROLLERS:
         from sb3_maddpg.evaluation.models import model_env_kwargs
 
-        kwargs = {**model_env_kwargs(controller), **kwargs}  # evaluate under the settings it was trained with
+        kwargs = {**model_env_kwargs(controller, scenario, kwargs.get("preset")), **kwargs}  # as trained
     with tempfile.TemporaryDirectory(prefix="sb3_maddpg_eval_") as tmp:
         tripinfo, stats = Path(tmp) / "tripinfo.xml", Path(tmp) / "statistics.xml"
         outputs = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]

@@ -229,7 +229,7 @@ lr-decay-explore-neighbours-detection-200:  # lr-decay-explore-neighbours, and t
   env_kwargs:
     detection_range: 200
 
-lr-decay-explore-neighbours-detection-200-huber:  # the ingolstadt21 entry, and the critics fit the TD error with the Huber loss (as the paper stand-in's entry)
+lr-decay-explore-neighbours-detection-200-huber:  # and the critics fit the TD error with the Huber loss (as the paper stand-in's entry): the ingolstadt21 entry
   learning_rate: lin_1e-3
   exploration_fraction: 0.8
   exploration_initial_eps: 1.0

@@ -84,11 +84,14 @@ sb3_maddpg/paper-standin-v0:
 sb3_maddpg/ingolstadt21-v0:
   # RESCO's settings, and the lights see 200 m along their lanes (the scenario's detection_range:
   # half of its incoming lanes are under 24 m); 30 episodes of 360 decisions (10 s). Random actions
-  # falling from 1 to 0 over 80% of the run; each critic reads its neighbourhood (README "Tuning MADDPG")
+  # falling from 1 to 0 over 80% of the run; each critic reads its neighbourhood. A jam lasts (no
+  # teleports) and its rewards are twenty times larger: the Huber loss keeps those TD errors from
+  # swamping the critics (3 seeds: 184.82 +- 130.08 -> 108.52 +- 34.70 s/veh; README "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
   exploration_fraction: 0.8
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.0
+  critic_loss: huber
   policy_kwargs: "dict(critic_input='neighbours')"

@@ -8,9 +8,9 @@ command: sb3-maddpg train --scenario ingolstadt21 --seed S --out DIR (S in 0, 1,
   then DIR/model.zip
 model_file: model.zip
 delay_mean:
-  0: 79.79156505489371
-  1: 144.34912170053724
-  2: 330.3256201822004
+  0: 105.51008175659892
+  1: 144.624804952114
+  2: 75.41572296192477
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

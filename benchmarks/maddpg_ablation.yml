@@ -236,3 +236,15 @@ lr-decay-explore-neighbours-detection-200-huber:  # and the critics fit the TD e
   exploration_final_eps: 0.0
   critic_loss: huber
   policy_kwargs: "dict(critic_input='neighbours')"
+
+lr-decay-explore-neighbours-detection-200-huber-validation:  # the ingolstadt21 entry, and from episode 10 on the run keeps its best policy on two held-out seeds, every second episode
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  critic_loss: huber
+  policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 720

@@ -86,7 +86,9 @@ sb3_maddpg/ingolstadt21-v0:
   # half of its incoming lanes are under 24 m); 30 episodes of 360 decisions (10 s). Random actions
   # falling from 1 to 0 over 80% of the run; each critic reads its neighbourhood. A jam lasts (no
   # teleports) and its rewards are twenty times larger: the Huber loss keeps those TD errors from
-  # swamping the critics (3 seeds: 184.82 +- 130.08 -> 108.52 +- 34.70 s/veh; README "Tuning MADDPG")
+  # swamping the critics (3 seeds: 184.82 +- 130.08 -> 108.52 +- 34.70 s/veh). From episode 10 on,
+  # every second episode's policy plays two held-out seeds; the run keeps the best as best_model.zip
+  # (3 seeds: 85.09 +- 16.50; README "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
@@ -95,3 +97,7 @@ sb3_maddpg/ingolstadt21-v0:
   exploration_final_eps: 0.0
   critic_loss: huber
   policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 720

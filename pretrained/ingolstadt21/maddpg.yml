@@ -4,13 +4,21 @@ seeds:
 - 1
 - 2
 env_kwargs: {}
+scenario_settings:
+  preset: resco
+  begin: 57600
+  end: 61200
+  delta_time: 10
+  yellow_time: 3
+  min_green: 5
+  detection_range: 200
 command: sb3-maddpg train --scenario ingolstadt21 --seed S --out DIR (S in 0, 1, 2),
-  then DIR/model.zip
-model_file: model.zip
+  then DIR/best_model.zip
+model_file: best_model.zip
 delay_mean:
-  0: 105.51008175659892
-  1: 144.624804952114
-  2: 75.41572296192477
+  0: 104.13870824573698
+  1: 76.06219574865686
+  2: 75.08103947675777
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

@@ -248,3 +248,43 @@ lr-decay-explore-neighbours-detection-200-huber-validation:  # the ingolstadt21 
     seeds: [1000, 1001]
     start: 3600
     every: 720
+
+grid4x4-entry-expected-gradient:  # configs/maddpg.yml's grid4x4 entry, the actors following the exact gradient of their expected Q over every phase (actor_gradient: expected)
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+ingolstadt21-entry-expected-gradient:  # configs/maddpg.yml's ingolstadt21 entry, the actors following the exact gradient of their expected Q over every phase
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  critic_loss: huber
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 720
+
+grid4x4-entry-critic-128-validation:  # configs/maddpg.yml's grid4x4 entry with wider neighbourhood critics (128, 128)
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, net_arch=dict(pi=[64, 64], qf=[128, 128]))"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360

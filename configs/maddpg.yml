@@ -88,7 +88,9 @@ sb3_maddpg/ingolstadt21-v0:
   # teleports) and its rewards are twenty times larger: the Huber loss keeps those TD errors from
   # swamping the critics (3 seeds: 184.82 +- 130.08 -> 108.52 +- 34.70 s/veh). From episode 10 on,
   # every second episode's policy plays two held-out seeds; the run keeps the best as best_model.zip
-  # (3 seeds: 85.09 +- 16.50; README "Tuning MADDPG")
+  # (3 seeds: 85.09 +- 16.50). The actors follow the exact gradient of their expected Q over their
+  # phases instead of the Gumbel-softmax sample's (3 seeds: 58.67 +- 1.55; README
+  # "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
@@ -96,6 +98,7 @@ sb3_maddpg/ingolstadt21-v0:
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.0
   critic_loss: huber
+  actor_gradient: expected
   policy_kwargs: "dict(critic_input='neighbours')"
   validation:
     seeds: [1000, 1001]

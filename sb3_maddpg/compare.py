@@ -23,7 +23,8 @@ Rules of the comparison:
   configuration of the scenario (its ``default`` entry updated by the scenario's entry, as
   ``sb3-maddpg train`` resolves it without ``--config-key``). A learner whose own configuration
   asks for other settings is refused before anything runs (a ``ConfigError``): it would train on
-  one problem and be scored on another, or not fit the evaluation env at all.
+  one problem and be scored on another, or not fit the evaluation env at all. So is a trained run
+  (resumed) whose ``config.yml`` records other settings, e.g. catalogue defaults changed since.
 - **Resume**: a training is done once its ``model.zip`` exists (``train`` writes it atomically,
   last) or its ``diverged.json`` does; an evaluation once its JSON exists and is newer than the
   model. A second call with the same ``out_dir`` redoes nothing that is done; a folder holding a
@@ -59,6 +60,7 @@ from sb3_maddpg import config as cfg
 from sb3_maddpg import plotting, training
 from sb3_maddpg.common.utils import write_json_atomic, write_text_atomic
 from sb3_maddpg.envs.errors import ScenarioError
+from sb3_maddpg.envs.scenarios import catalogue_settings
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.evaluation.runner import controller_names
 from sb3_maddpg.validation import BEST_MODEL
@@ -198,6 +200,37 @@ def _check_resumable(layout: Layout, settings: Mapping[str, Any]) -> None:
         raise cfg.ConfigError(
             f"{layout.root} holds a comparison with other settings ({'; '.join(changed)}): use another --out or those settings"
         )
+
+
+def _check_trained_settings(layout: Layout, settings: Mapping[str, Any]) -> None:
+    """Refuse trained learners whose runs recorded other env settings than the comparison's.
+
+    A run records its env_kwargs and the catalogue settings it relied on (``scenario_settings``); a
+    later change of either (the config's entry, the package's scenario defaults) would have the
+    rule-based controllers play another problem than the one the models learned.
+
+    :param layout: the comparison's files
+    :param settings: from :func:`resolve_settings`
+    """
+    scenario, env_kwargs = settings["scenario"], settings["env_kwargs"]
+    now = {**catalogue_settings(scenario, env_kwargs.get("preset")), **env_kwargs}
+    for algo in settings["learners"]:
+        for seed in settings["seeds"]:
+            run = training.load_run_config(layout.model(algo, seed))
+            if run is None or not layout.model(algo, seed).is_file():
+                continue
+            own = run["hyperparams"].get("env_kwargs", {})
+            trained = {**(run.get("scenario_settings") or {k: now[k] for k in now if k not in own}), **own}
+            changed = [
+                f"{k}={trained.get(k)!r} there, {now.get(k)!r} now"
+                for k in sorted({*trained, *now})
+                if trained.get(k) != now.get(k)
+            ]
+            if changed:
+                raise cfg.ConfigError(
+                    f"{layout.run_dir(algo, seed)} was trained under other env settings ({'; '.join(changed)}): "
+                    "move that run away (compare retrains it) or use another --out"
+                )
 
 
 def _is_nan_error(exc: BaseException) -> bool:
@@ -455,6 +488,7 @@ def compare(
     settings = {**resolve_settings(scenario, names, seed_list, timesteps), "load_best": load_best}
     layout = Layout(Path(out_dir))
     _check_resumable(layout, settings)
+    _check_trained_settings(layout, settings)
     write_json_atomic(layout.root / "compare.json", {**settings, "versions": training.versions()})
 
     learners = settings["learners"]

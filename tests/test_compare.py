@@ -100,6 +100,17 @@ def test_a_folder_of_other_settings_is_refused(compared: Path) -> None:
         cmp.compare("tiny", CONTROLLERS, compared, seeds=[0, 1], timesteps=61, progress=False)
 
 
+def test_models_trained_under_other_scenario_defaults_are_refused(compared: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A package update that changes the catalogue's settings must not have the rule-based controllers play another problem."""
+    real = cmp.catalogue_settings
+    monkeypatch.setattr(cmp, "catalogue_settings", lambda name, preset=None: {**real(name, preset), "min_green": 7})
+    before = (compared / "compare.json").read_bytes()
+    match = r"models/maddpg/seed0 was trained under other env settings \(min_green=\d+ there, 7 now\): move that run away"
+    with pytest.raises(ConfigError, match=match):
+        cmp.compare("tiny", CONTROLLERS, compared, seeds=[0, 1], timesteps=60, progress=False)
+    assert (compared / "compare.json").read_bytes() == before
+
+
 @pytest.mark.parametrize(
     ("option", "value", "match"),
     [

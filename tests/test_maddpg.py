@@ -37,6 +37,7 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         (dict(n_agents=4, neighbours=CHAIN), dict(policy_kwargs=dict(critic_input="neighbours"))),
         (dict(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN), SHARED_MEAN_FIELD),
         (dict(n_agents=3), dict(rollout_actions="greedy", exploration_fraction=0.5, exploration_initial_eps=1.0)),
+        (HETEROGENEOUS, dict(actor_gradient="expected")),
         (
             dict(n_agents=4, neighbours=CHAIN, neighbour_slots=((1,), (3, 1), (3, 1), (3,))),
             dict(policy_kwargs=dict(critic_input="neighbours", share_critic=True, share_actor=True)),
@@ -51,6 +52,7 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         "neighbourhood-critics",
         "shared-actors-mean-field-critic",
         "greedy-rollouts",
+        "expected-actor-gradient",
         "shared-actors-slot-critic",
     ],
 )
@@ -71,6 +73,9 @@ def test_constructors_and_defaults():
     assert model.policy.actor_arch == model.policy.critic_arch == [64, 64] and model.critic_loss == "mse"
     with pytest.raises(ValueError, match="critic_loss must be one of 'mse', 'huber', got 'l2'"):
         MADDPG(env, critic_loss="l2")
+    assert model.actor_gradient == "gumbel"
+    with pytest.raises(ValueError, match="actor_gradient must be one of 'gumbel', 'expected', got 'exact'"):
+        MADDPG(env, actor_gradient="exact")
     assert isinstance(model.policy.actor.hidden[1], th.nn.LeakyReLU)
     assert isinstance(MADDPG("MlpPolicy", env).policy, MlpPolicy)
     assert isinstance(MADDPG(MlpPolicy, DummyVecEnv([_make_env])).policy, MlpPolicy)
@@ -241,6 +246,7 @@ def test_neighbourhood_critics_read_only_their_neighbours(tmp_path):
     other = critic.one_hot(th.tensor([[0, 1, 1, 0]] * 8))  # nor is its action
     for changed in (critic(far, actions), critic(obs, other)):
         assert th.equal(changed[:2], q[:2]) and not th.allclose(changed[2:], q[2:])
+    _assert_own_action_correction(critic, obs, th.tensor([[0, 1, 1, 2]] * 8), [1, 2, 0, 1])
     # The masked first-layer weights get no gradient: training leaves them where they started.
     outside = critic.input_mask.expand_as(critic.input_layer.weight) == 0
     assert outside.any() and not critic.input_layer.weight[outside].any()  # zero from the start, and kept
@@ -356,7 +362,8 @@ def test_shared_batch_norm_takes_statistics_over_every_agent_of_a_network():
 
 
 def _assert_own_action_correction(critic, obs: th.Tensor, actions: th.Tensor, replacements: list[int]) -> None:
-    """The actor loss's corrected critic equals the critic recomputed with agent i's action replaced by ``replacements[i]``."""
+    """The actor loss's corrected critic equals the critic recomputed with agent i's action replaced by ``replacements[i]``,
+    and so does the critic of every own action (``actor_gradient="expected"``)."""
     max_actions = critic.own_action_mask.shape[1]
     own = th.nn.functional.one_hot(th.tensor(replacements).view(-1, 1).expand(-1, obs.shape[0]), max_actions).float()
     own = own * critic.own_action_mask.unsqueeze(1)
@@ -366,6 +373,20 @@ def _assert_own_action_correction(critic, obs: th.Tensor, actions: th.Tensor, re
         replaced = actions.clone()
         replaced[:, i] = a
         assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+    every = critic.q_of_every_own_action(obs, critic.one_hot(actions), buffer_own)
+    for i, n_actions in enumerate(critic.own_action_mask.sum(1).tolist()):
+        for a in range(n_actions):
+            replaced = actions.clone()
+            replaced[:, i] = a
+            assert th.allclose(every[i, :, a], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+
+
+@pytest.mark.parametrize("share_critic", [False, True])
+def test_joint_critics_score_replaced_own_actions(share_critic):
+    env = CueMatchingEnv(n_agents=3, n_actions=(2, 3, 4), n_distractors=(0, 2, 1))
+    critic = MADDPG(env, seed=0, policy_kwargs=dict(share_critic=share_critic)).critic
+    obs, actions = th.rand(8, env.observation_space.shape[0]), th.tensor([[1, 2, 3]] * 8)
+    _assert_own_action_correction(critic, obs, actions, [0, 1, 2])
 
 
 @pytest.mark.parametrize("share_critic", [False, True])

@@ -16,9 +16,9 @@ command: sb3-maddpg train --scenario ingolstadt21 --seed S --out DIR (S in 0, 1,
   then DIR/best_model.zip
 model_file: best_model.zip
 delay_mean:
-  0: 104.13870824573698
-  1: 76.06219574865686
-  2: 75.08103947675777
+  0: 59.554183601962166
+  1: 59.582053258584445
+  2: 56.87869423032002
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

@@ -30,6 +30,7 @@ SelfMADDPG = TypeVar("SelfMADDPG", bound="MADDPG")
 
 CRITIC_LOSSES = {"mse": F.mse_loss, "huber": F.smooth_l1_loss}
 ROLLOUT_ACTIONS = ("sample", "greedy")
+ACTOR_GRADIENTS = ("gumbel", "expected")
 # Penalty on the squared actor logits, as openai/maddpg and EPyMARL: keeps the softmax from saturating
 LOGIT_REGULARIZATION = 1e-3
 
@@ -44,7 +45,8 @@ class MADDPG(OffPolicyAlgorithm):
 
     One actor per agent reads only the agent's observation slice (decentralized execution); one
     centralized critic per agent reads the joint observation and every agent's one-hot action.
-    Discrete actions are trained with the straight-through Gumbel-softmax estimator; rollouts sample
+    Discrete actions are trained with the straight-through Gumbel-softmax estimator (or, with
+    ``actor_gradient="expected"``, the exact gradient over every phase); rollouts sample
     each agent's softmax policy plus the paper's Gaussian noise layer (see ``MADDPGPolicy.explore``);
     critic targets use the target actors' greedy actions. All agents are updated at once by stacked
     networks: no Python loop over agents.
@@ -83,6 +85,10 @@ class MADDPG(OffPolicyAlgorithm):
     :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
     :param critic_loss: ``"mse"`` (the paper's squared TD error) or ``"huber"`` (smooth L1, as SB3's
         DQN): bounds the pull of the huge TD errors of a congested network on the critics
+    :param actor_gradient: how an actor's discrete action is differentiated: ``"gumbel"``, the
+        straight-through Gumbel-softmax sample (Lowe et al.'s relaxation), or ``"expected"``, the exact
+        gradient of ``sum_k softmax(logits)_k Q_i(x, ..., k, ...)`` over agent i's phases k, the others'
+        buffer actions kept: the critic scores every phase, no sampling noise and no relaxation bias
     :param exploration_fraction: fraction of the training over which the probability of a random
         action falls from ``exploration_initial_eps`` to ``exploration_final_eps`` (SB3 DQN's schedule)
     :param exploration_initial_eps: initial probability that an agent takes a uniformly random action
@@ -123,6 +129,7 @@ class MADDPG(OffPolicyAlgorithm):
         shared_reward: bool = False,
         max_grad_norm: float | None = 1.0,
         critic_loss: str = "mse",
+        actor_gradient: str = "gumbel",
         exploration_fraction: float = 0.0,
         exploration_initial_eps: float = 0.0,
         exploration_final_eps: float = 0.0,
@@ -142,6 +149,7 @@ class MADDPG(OffPolicyAlgorithm):
             raise ValueError("MADDPG needs an environment: MADDPG(env) or MADDPG('MlpPolicy', env)")
         _check_choice("critic_loss", critic_loss, CRITIC_LOSSES)
         _check_choice("rollout_actions", rollout_actions, ROLLOUT_ACTIONS)
+        _check_choice("actor_gradient", actor_gradient, ACTOR_GRADIENTS)
         for name, value in (
             ("exploration_fraction", exploration_fraction),
             ("exploration_initial_eps", exploration_initial_eps),
@@ -181,6 +189,7 @@ class MADDPG(OffPolicyAlgorithm):
         self.shared_reward = shared_reward
         self.max_grad_norm = max_grad_norm
         self.critic_loss = critic_loss
+        self.actor_gradient = actor_gradient
         self.exploration_fraction = exploration_fraction
         self.exploration_initial_eps = exploration_initial_eps
         self.exploration_final_eps = exploration_final_eps
@@ -336,11 +345,17 @@ class MADDPG(OffPolicyAlgorithm):
 
         # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7))
         logits = self.actor(data.observations, data.sub_policies)
-        own = straight_through_gumbel_softmax(logits)
         buffer_own = F.one_hot(data.actions.T, logits.shape[-1]).float()
-        self.critic.requires_grad_(False)  # the actor loss only trains the actors
-        q = self.critic.q_with_own_actions(data.observations, joint_actions, buffer_own, own)
-        self.critic.requires_grad_(True)
+        if self.actor_gradient == "gumbel":
+            self.critic.requires_grad_(False)  # the actor loss only trains the actors
+            q = self.critic.q_with_own_actions(
+                data.observations, joint_actions, buffer_own, straight_through_gumbel_softmax(logits)
+            )
+            self.critic.requires_grad_(True)
+        else:  # the exact gradient of E_{a_i ~ softmax(logits)} Q_i over agent i's own phases
+            with th.no_grad():
+                q_own = self.critic.q_of_every_own_action(data.observations, joint_actions, buffer_own)
+            q = (th.softmax(logits, dim=-1) * q_own.masked_fill(~self.actor.action_mask.unsqueeze(1), 0.0)).sum(dim=-1)
         valid = self.actor.action_mask.unsqueeze(1)
         logit_penalty = th.where(valid, logits, 0).pow(2).sum(dim=(1, 2)) / (valid.sum(dim=(1, 2)) * logits.shape[1])
         actor_loss = (-q.mean(dim=1) + LOGIT_REGULARIZATION * logit_penalty).sum()

@@ -325,14 +325,31 @@ class MultiAgentCritic(nn.Module):
         :param own: each agent's replacement action ``[n_agents, batch, max_actions]`` (zero at invalid actions)
         :return: ``[n_agents, batch]``
         """
+        pre = self._pre_activation(obs, joint_actions) + th.bmm(own - buffer_own, self._own_action_rows())
+        return self.head(pre).squeeze(-1)
+
+    def q_of_every_own_action(self, obs: th.Tensor, joint_actions: th.Tensor, buffer_own: th.Tensor) -> th.Tensor:
+        """Q_i(x, a_1, ..., k, ..., a_N) for every agent i and each of its actions k, the others' kept.
+
+        :param obs: joint observations ``[batch, obs_dim]``
+        :param joint_actions: joint one-hot buffer actions ``[batch, sum(n_actions)]``
+        :param buffer_own: each agent's buffer action, one-hot ``[n_agents, batch, max_actions]``
+        :return: ``[n_agents, batch, max_actions]`` (meaningless at an agent's invalid actions)
+        """
+        rows = self._own_action_rows()  # [n_agents, max_actions, H]
+        others = self._pre_activation(obs, joint_actions) - th.bmm(buffer_own, rows)  # [n_agents, batch, H]
+        pre = others.unsqueeze(2) + rows.unsqueeze(1)  # [n_agents, batch, max_actions, H]
+        n_agents, batch, n_own, hidden = pre.shape
+        return self.head(pre.reshape(n_agents, batch * n_own, hidden)).reshape(n_agents, batch, n_own)
+
+    def _own_action_rows(self) -> th.Tensor:
+        """Each agent's first-layer weights on its own one-hot action ``[n_agents, max_actions, H]`` (0 past its phases)."""
         if self.row_index is None:
             rows = self.input_layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_rows]
         else:  # blocks: every agent's own-action block
             start = self.own_action_start
             rows = self.input_layer.weight[self.net_of_agent, start : start + self.own_action_mask.shape[1]]
-        rows = rows * self.own_action_mask.unsqueeze(-1)  # [n_agents, max_actions, H]
-        pre = self._pre_activation(obs, joint_actions) + th.bmm(own - buffer_own, rows)
-        return self.head(pre).squeeze(-1)
+        return rows * self.own_action_mask.unsqueeze(-1)
 
 
 class MADDPGPolicy(BasePolicy):

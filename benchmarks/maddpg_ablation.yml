@@ -288,3 +288,12 @@ grid4x4-entry-critic-128-validation:  # configs/maddpg.yml's grid4x4 entry with 
     seeds: [1000, 1001]
     start: 3600
     every: 360
+
+cologne8-entry-expected-gradient:  # configs/maddpg.yml's cologne8 entry (lr-decay-neighbours-validation), the actors trained on the exact gradient of their expected Q over their phases
+  learning_rate: lin_1e-3
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours')"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360

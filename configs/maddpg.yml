@@ -39,10 +39,13 @@ sb3_maddpg/cologne8-v0:
   # RESCO's settings (10 s decisions, 3 s yellow); 30 episodes of 360 decisions. Each critic reads
   # its own and its neighbouring lights' observations and actions. From episode 10 on, each
   # episode's policy plays two held-out SUMO seeds; the run keeps the best as best_model.zip
-  # (`sb3-maddpg compare --load-best`; README "Tuning MADDPG")
+  # (`sb3-maddpg compare --load-best`; 3 seeds 20.82 +- 0.53 s/veh). The actors follow the exact
+  # gradient of their expected Q over their phases instead of the Gumbel-softmax sample's (3 seeds:
+  # 19.81 +- 1.84; README "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
+  actor_gradient: expected
   policy_kwargs: "dict(critic_input='neighbours')"
   validation:
     seeds: [1000, 1001]

@@ -4,13 +4,20 @@ seeds:
 - 1
 - 2
 env_kwargs: {}
+scenario_settings:
+  preset: resco
+  begin: 25200
+  end: 28800
+  delta_time: 10
+  yellow_time: 3
+  min_green: 5
 command: sb3-maddpg train --scenario cologne8 --seed S --out DIR (S in 0, 1, 2), then
   DIR/best_model.zip
 model_file: best_model.zip
 delay_mean:
-  0: 20.36320136852395
-  1: 20.683817204301075
-  2: 21.40581133919844
+  0: 19.300210166177905
+  1: 21.852326490713587
+  2: 18.27133431085044
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

@@ -220,7 +220,7 @@ def _check_trained_settings(layout: Layout, settings: Mapping[str, Any]) -> None
             if run is None or not layout.model(algo, seed).is_file():
                 continue
             own = run["hyperparams"].get("env_kwargs", {})
-            trained = {**(run.get("scenario_settings") or {k: now[k] for k in now if k not in own}), **own}
+            trained = {**(run.get("scenario_settings") or now), **own}  # runs before the record: its env_kwargs only
             changed = [
                 f"{k}={trained.get(k)!r} there, {now.get(k)!r} now"
                 for k in sorted({*trained, *now})

@@ -346,6 +346,7 @@ class MADDPG(OffPolicyAlgorithm):
         # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7))
         logits = self.actor(data.observations, data.sub_policies)
         buffer_own = F.one_hot(data.actions.T, logits.shape[-1]).float()
+        valid = self.actor.action_mask.unsqueeze(1)
         if self.actor_gradient == "gumbel":
             self.critic.requires_grad_(False)  # the actor loss only trains the actors
             q = self.critic.q_with_own_actions(
@@ -355,8 +356,7 @@ class MADDPG(OffPolicyAlgorithm):
         else:  # the exact gradient of E_{a_i ~ softmax(logits)} Q_i over agent i's own phases
             with th.no_grad():
                 q_own = self.critic.q_of_every_own_action(data.observations, joint_actions, buffer_own)
-            q = (th.softmax(logits, dim=-1) * q_own.masked_fill(~self.actor.action_mask.unsqueeze(1), 0.0)).sum(dim=-1)
-        valid = self.actor.action_mask.unsqueeze(1)
+            q = (th.softmax(logits, dim=-1) * q_own.masked_fill(~valid, 0.0)).sum(dim=-1)
         logit_penalty = th.where(valid, logits, 0).pow(2).sum(dim=(1, 2)) / (valid.sum(dim=(1, 2)) * logits.shape[1])
         actor_loss = (-q.mean(dim=1) + LOGIT_REGULARIZATION * logit_penalty).sum()
         self._step(self.actor, actor_loss)

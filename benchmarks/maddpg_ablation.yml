@@ -297,3 +297,69 @@ cologne8-entry-expected-gradient:  # configs/maddpg.yml's cologne8 entry (lr-dec
     seeds: [1000, 1001]
     start: 3600
     every: 360
+
+grid4x4-entry-own-action-head:  # configs/maddpg.yml's grid4x4 entry, each critic giving one value per own phase (own_action_head) instead of reading its own action
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+grid4x4-entry-own-action-head-expected-gradient:  # grid4x4-entry-own-action-head, the actors following the exact gradient of their expected Q
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+grid4x4-entry-others-current-actions:  # configs/maddpg.yml's grid4x4 entry, the others playing their current actors' greedy actions in each actor's loss (other_actions: policy)
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  actor_gradient: expected
+  other_actions: policy
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+grid4x4-entry-buffer-6250:  # configs/maddpg.yml's grid4x4 entry, the replay buffer holding the last 6,250 decisions (about 17 episodes, as our IDQN's 100,000 light transitions)
+  learning_rate: lin_1e-3
+  buffer_size: 6250
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360
+
+cologne8-entry-own-action-head:  # configs/maddpg.yml's cologne8 entry, each critic giving one value per own phase (own_action_head)
+  learning_rate: lin_1e-3
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 360

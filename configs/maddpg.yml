@@ -57,7 +57,9 @@ sb3_maddpg/grid4x4-v0:
   # grid (1452 s/veh); random actions falling from 1 to 0 over 80% of the run keep it moving. The 16
   # lights are alike and share one actor; each critic reads its neighbourhood; rollouts play the
   # actors' argmax (the random actions explore); gamma 0.99 (IDQN's). From episode 10 on the run
-  # keeps its best policy on two held-out seeds (README "Tuning MADDPG")
+  # keeps its best policy on two held-out seeds (3 seeds: 35.77 +- 0.45 s/veh). Each critic gives
+  # one value per own phase instead of reading its own action, and the actors follow the exact
+  # gradient of their expected Q over their phases (3 seeds: 34.51 +- 0.22; README "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
@@ -66,7 +68,8 @@ sb3_maddpg/grid4x4-v0:
   exploration_fraction: 0.8
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.0
-  policy_kwargs: "dict(critic_input='neighbours', share_actor=True)"
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
   validation:
     seeds: [1000, 1001]
     start: 3600

@@ -38,6 +38,8 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         (dict(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN), SHARED_MEAN_FIELD),
         (dict(n_agents=3), dict(rollout_actions="greedy", exploration_fraction=0.5, exploration_initial_eps=1.0)),
         (HETEROGENEOUS, dict(actor_gradient="expected")),
+        (HETEROGENEOUS, dict(policy_kwargs=dict(own_action_head=True))),
+        (HETEROGENEOUS, dict(other_actions="policy", actor_gradient="expected")),
         (
             dict(n_agents=4, neighbours=CHAIN, neighbour_slots=((1,), (3, 1), (3, 1), (3,))),
             dict(policy_kwargs=dict(critic_input="neighbours", share_critic=True, share_actor=True)),
@@ -53,6 +55,8 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         "shared-actors-mean-field-critic",
         "greedy-rollouts",
         "expected-actor-gradient",
+        "own-action-head",
+        "others-current-actions",
         "shared-actors-slot-critic",
     ],
 )
@@ -76,6 +80,9 @@ def test_constructors_and_defaults():
     assert model.actor_gradient == "gumbel"
     with pytest.raises(ValueError, match="actor_gradient must be one of 'gumbel', 'expected', got 'exact'"):
         MADDPG(env, actor_gradient="exact")
+    assert model.other_actions == "buffer"
+    with pytest.raises(ValueError, match="other_actions must be one of 'buffer', 'policy', got 'current'"):
+        MADDPG(env, other_actions="current")
     assert isinstance(model.policy.actor.hidden[1], th.nn.LeakyReLU)
     assert isinstance(MADDPG("MlpPolicy", env).policy, MlpPolicy)
     assert isinstance(MADDPG(MlpPolicy, DummyVecEnv([_make_env])).policy, MlpPolicy)
@@ -379,6 +386,67 @@ def _assert_own_action_correction(critic, obs: th.Tensor, actions: th.Tensor, re
             replaced = actions.clone()
             replaced[:, i] = a
             assert th.allclose(every[i, :, a], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
+
+
+@pytest.mark.parametrize(
+    "policy_kwargs",
+    [
+        dict(),
+        dict(share_critic=True),
+        dict(critic_input="neighbours"),
+        dict(critic_input="neighbours", share_critic=True),
+        dict(critic_input="mean-field"),
+        dict(critic_input="mean-field", share_critic=True),
+    ],
+    ids=["joint", "shared-joint", "neighbours", "shared-slots", "mean-field", "shared-mean-field"],
+)
+def test_own_action_head_critics_give_a_value_per_own_phase(policy_kwargs, tmp_path):
+    env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)
+    model = MADDPG(env, seed=0, **FAST, policy_kwargs=dict(own_action_head=True, **policy_kwargs)).learn(300)
+    critic = model.critic
+    assert critic.head[-1].weight.shape[-1] == 3  # one output per phase of the largest light
+    obs, actions = th.rand(8, env.observation_space.shape[0]), th.tensor([[0, 1, 1, 2]] * 8)
+    q = critic(obs, critic.one_hot(actions))
+    every = critic.q_of_every_own_action(obs, critic.one_hot(actions), critic.own_actions(critic.one_hot(actions)))
+    assert th.allclose(q, every.gather(2, actions.T.unsqueeze(-1)).squeeze(-1), atol=1e-6)
+    # an agent's own action selects its output and is no input: its values of every phase do not depend on it
+    for i in range(4):
+        replaced = actions.clone()
+        replaced[:, i] = (actions[:, i] + 1) % env.agent_layout.n_actions[i]
+        one_hot = critic.one_hot(replaced)
+        assert th.allclose(critic.q_of_every_own_action(obs, one_hot, critic.own_actions(one_hot))[i], every[i], atol=1e-5)
+    _assert_own_action_correction(critic, obs, actions, [1, 2, 0, 1])
+    if critic.input_mask is not None:  # separate critics hold no weights on their own action
+        assert not (critic.input_layer.weight * critic.input_mask)[critic.net_of_agent.unsqueeze(1), critic.own_action_rows][
+            critic.own_action_mask
+        ].any()
+    model.save(tmp_path / "model.zip")
+    loaded = MADDPG.load(tmp_path / "model.zip", env=env)
+    assert loaded.policy.own_action_head and th.equal(loaded.critic(obs, critic.one_hot(actions)), q)
+    with pytest.raises(ValueError, match="own_action_head must be True or False, got 'yes'"):
+        MADDPG(env, policy_kwargs=dict(own_action_head="yes"))
+
+
+@pytest.mark.parametrize("other_actions", ["buffer", "policy"])
+def test_actor_losses_replace_own_actions_in_the_buffer_or_the_current_joint_action(other_actions, monkeypatch):
+    env = CueMatchingEnv(**HETEROGENEOUS)
+    model = MADDPG(env, seed=0, **FAST, actor_gradient="expected", other_actions=other_actions).learn(300)
+    data = model.replay_buffer.sample(16)
+    with th.no_grad():
+        greedy = model.actor(data.observations, data.sub_policies).argmax(dim=-1).T
+    seen = {}
+    scores = model.critic.q_of_every_own_action
+
+    def record(obs, joint_actions, buffer_own):
+        seen["joint"], seen["own"] = joint_actions, buffer_own
+        return scores(obs, joint_actions, buffer_own)
+
+    monkeypatch.setattr(model.critic, "q_of_every_own_action", record)
+    model._update(data)
+    expected = data.actions if other_actions == "buffer" else greedy
+    assert th.equal(seen["joint"], model.critic.one_hot(expected))
+    assert th.equal(seen["own"].argmax(dim=-1), expected.T)
+    assert other_actions == "buffer" or not th.equal(greedy, data.actions)  # the two differ on these samples
 
 
 @pytest.mark.parametrize("share_critic", [False, True])

@@ -4,13 +4,20 @@ seeds:
 - 1
 - 2
 env_kwargs: {}
+scenario_settings:
+  preset: resco
+  begin: 0
+  end: 3600
+  delta_time: 10
+  yellow_time: 3
+  min_green: 5
 command: sb3-maddpg train --scenario grid4x4 --seed S --out DIR (S in 0, 1, 2), then
   DIR/best_model.zip
 model_file: best_model.zip
 delay_mean:
-  0: 36.13990495587237
-  1: 35.888112695179906
-  2: 35.26896130346232
+  0: 34.49678886625934
+  1: 34.73460964019009
+  2: 34.286137135098436
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

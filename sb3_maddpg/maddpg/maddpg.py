@@ -31,6 +31,7 @@ SelfMADDPG = TypeVar("SelfMADDPG", bound="MADDPG")
 CRITIC_LOSSES = {"mse": F.mse_loss, "huber": F.smooth_l1_loss}
 ROLLOUT_ACTIONS = ("sample", "greedy")
 ACTOR_GRADIENTS = ("gumbel", "expected")
+OTHER_ACTIONS = ("buffer", "policy")
 # Penalty on the squared actor logits, as openai/maddpg and EPyMARL: keeps the softmax from saturating
 LOGIT_REGULARIZATION = 1e-3
 
@@ -89,6 +90,10 @@ class MADDPG(OffPolicyAlgorithm):
         straight-through Gumbel-softmax sample (Lowe et al.'s relaxation), or ``"expected"``, the exact
         gradient of ``sum_k softmax(logits)_k Q_i(x, ..., k, ...)`` over agent i's phases k, the others'
         buffer actions kept: the critic scores every phase, no sampling noise and no relaxation bias
+    :param other_actions: what the other agents play in agent i's actor loss Q_i(x, a_1, ..., mu_i(o_i), ..., a_N):
+        ``"buffer"``, their actions in the replay buffer (Lowe et al.), or ``"policy"``, their current
+        actors' greedy actions, so that each actor learns a best response to the others' policies of
+        now rather than to the old and random ones the buffer holds
     :param exploration_fraction: fraction of the training over which the probability of a random
         action falls from ``exploration_initial_eps`` to ``exploration_final_eps`` (SB3 DQN's schedule)
     :param exploration_initial_eps: initial probability that an agent takes a uniformly random action
@@ -97,7 +102,8 @@ class MADDPG(OffPolicyAlgorithm):
     :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
     :param replay_buffer_kwargs: keyword arguments of the replay buffer
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``, ``share_actor``,
-        ``share_critic``, ``critic_input``, ``optimizer_kwargs``), see :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`
+        ``share_critic``, ``critic_input``, ``own_action_head``, ``optimizer_kwargs``), see
+        :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`
     :param stats_window_size: episodes averaged in the rollout logs
     :param tensorboard_log: the log location for TensorBoard (None: no logging)
     :param verbose: 0 none, 1 info, 2 debug
@@ -130,6 +136,7 @@ class MADDPG(OffPolicyAlgorithm):
         max_grad_norm: float | None = 1.0,
         critic_loss: str = "mse",
         actor_gradient: str = "gumbel",
+        other_actions: str = "buffer",
         exploration_fraction: float = 0.0,
         exploration_initial_eps: float = 0.0,
         exploration_final_eps: float = 0.0,
@@ -150,6 +157,7 @@ class MADDPG(OffPolicyAlgorithm):
         _check_choice("critic_loss", critic_loss, CRITIC_LOSSES)
         _check_choice("rollout_actions", rollout_actions, ROLLOUT_ACTIONS)
         _check_choice("actor_gradient", actor_gradient, ACTOR_GRADIENTS)
+        _check_choice("other_actions", other_actions, OTHER_ACTIONS)
         for name, value in (
             ("exploration_fraction", exploration_fraction),
             ("exploration_initial_eps", exploration_initial_eps),
@@ -190,6 +198,7 @@ class MADDPG(OffPolicyAlgorithm):
         self.max_grad_norm = max_grad_norm
         self.critic_loss = critic_loss
         self.actor_gradient = actor_gradient
+        self.other_actions = other_actions
         self.exploration_fraction = exploration_fraction
         self.exploration_initial_eps = exploration_initial_eps
         self.exploration_final_eps = exploration_final_eps
@@ -345,7 +354,11 @@ class MADDPG(OffPolicyAlgorithm):
 
         # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7))
         logits = self.actor(data.observations, data.sub_policies)
-        buffer_own = F.one_hot(data.actions.T, logits.shape[-1]).float()
+        # the joint action in which each agent's own action is replaced: the buffer's or the actors' now
+        played = data.actions if self.other_actions == "buffer" else logits.detach().argmax(dim=-1).T
+        if self.other_actions == "policy":
+            joint_actions = self.critic.one_hot(played)
+        buffer_own = F.one_hot(played.T, logits.shape[-1]).float()
         valid = self.actor.action_mask.unsqueeze(1)
         if self.actor_gradient == "gumbel":
             self.critic.requires_grad_(False)  # the actor loss only trains the actors

@@ -162,12 +162,20 @@ class MultiAgentCritic(nn.Module):
     Neighbours of different shapes are averaged position by position (zero-padded): the mean is
     meaningful where lights are alike (grid4x4), less so on heterogeneous networks.
 
+    With ``own_action_head=True`` critic i reads x and the other agents' actions only, and its
+    output layer gives one value per own phase, as a DQN head: Q_i(x, a) = h_i(x, a_-i)[a_i]. Every
+    function of a discrete own action has this form; what changes is that each own phase gets its
+    own output instead of sharing the first layer with the other inputs. Q_i is then linear in the
+    own one-hot action: the straight-through gradient with respect to the Gumbel-softmax sample is
+    the vector of the phases' values, and every phase's value takes one pass (``actor_gradient="expected"``).
+
     :param agent_layout: the agents' observation slices and action counts (and neighbours)
     :param net_arch: hidden layer sizes (at least one)
     :param activation_fn: activation of the hidden layers
     :param shared: one critic for all agents, with an agent-id input
     :param inputs: ``"joint"`` (every agent's observation and action, the paper's), ``"neighbours"``
         (with ``shared``: each neighbour in its slot) or ``"mean-field"``
+    :param own_action_head: one output per own phase instead of the own action as an input
     """
 
     def __init__(
@@ -177,6 +185,7 @@ class MultiAgentCritic(nn.Module):
         activation_fn: type[nn.Module],
         shared: bool,
         inputs: str = "joint",
+        own_action_head: bool = False,
     ) -> None:
         super().__init__()
         if not net_arch:
@@ -189,7 +198,8 @@ class MultiAgentCritic(nn.Module):
                 "(sb3_maddpg.make_env's do): use critic_input='joint' on this env"
             )
         n_agents = agent_layout.n_agents
-        self.n_agents, self.shared = n_agents, shared
+        self.n_agents, self.shared, self.own_action_head = n_agents, shared, own_action_head
+        self.obs_dim = agent_layout.obs_dim
         n_actions = th.tensor(agent_layout.n_actions)
         self.n_joint_actions = int(n_actions.sum())
         self.register_buffer("action_offsets", th.cumsum(n_actions, 0) - n_actions, persistent=False)
@@ -214,6 +224,12 @@ class MultiAgentCritic(nn.Module):
                 for j in (i, *near):
                     mask[i, agent_layout.obs_slices[j]] = True
                     mask[i, agent_layout.obs_dim + int(self.action_offsets[j]) : agent_layout.obs_dim + int(ends[j])] = True
+        elif own_action_head and not shared and inputs == "joint":
+            mask = th.ones(n_agents, in_features, dtype=th.bool)
+        if mask is not None:
+            if own_action_head:  # separate critics never read their own action (shared ones subtract it)
+                for i, start in enumerate((agent_layout.obs_dim + self.action_offsets).tolist()):
+                    mask[i, start : start + agent_layout.n_actions[i]] = False
             fan_in = mask.sum(1).tolist()
         # [n_agents, in_features, 1] or None; rebuilt from the layout when a model loads
         self.register_buffer("input_mask", None if mask is None else mask.unsqueeze(-1).float(), persistent=False)
@@ -238,7 +254,7 @@ class MultiAgentCritic(nn.Module):
         self.head = nn.Sequential(
             activation_fn(),
             *stacked_mlp(n_nets, net_arch[0], net_arch[1:], activation_fn),
-            StackedLinear(n_nets, net_arch[-1], 1),
+            StackedLinear(n_nets, net_arch[-1], max_actions if own_action_head else 1),
         )
 
     @staticmethod
@@ -314,7 +330,17 @@ class MultiAgentCritic(nn.Module):
         :param joint_actions: joint one-hot actions ``[batch, sum(n_actions)]`` (see :meth:`one_hot`)
         :return: ``[n_agents, batch]``
         """
+        if self.own_action_head:
+            own = self.own_actions(joint_actions)
+            return (self.q_of_every_own_action(obs, joint_actions, own) * own).sum(dim=-1)
         return self.head(self._pre_activation(obs, joint_actions)).squeeze(-1)
+
+    def own_actions(self, joint_actions: th.Tensor) -> th.Tensor:
+        """Each agent's own one-hot action ``[n_agents, batch, max_actions]`` (zero past its phases).
+
+        :param joint_actions: joint one-hot actions ``[batch, sum(n_actions)]``
+        """
+        return joint_actions[:, self.own_action_rows - self.obs_dim].permute(1, 0, 2) * self.own_action_mask.unsqueeze(1)
 
     def q_with_own_actions(self, obs: th.Tensor, joint_actions: th.Tensor, buffer_own: th.Tensor, own: th.Tensor) -> th.Tensor:
         """Q_i(x, a_1, ..., own_i, ..., a_N) for every agent i: agent i's action replaced, the others kept.
@@ -325,6 +351,8 @@ class MultiAgentCritic(nn.Module):
         :param own: each agent's replacement action ``[n_agents, batch, max_actions]`` (zero at invalid actions)
         :return: ``[n_agents, batch]``
         """
+        if self.own_action_head:  # linear in the own action
+            return (self.q_of_every_own_action(obs, joint_actions, buffer_own) * own).sum(dim=-1)
         pre = self._pre_activation(obs, joint_actions) + th.bmm(own - buffer_own, self._own_action_rows())
         return self.head(pre).squeeze(-1)
 
@@ -338,6 +366,8 @@ class MultiAgentCritic(nn.Module):
         """
         rows = self._own_action_rows()  # [n_agents, max_actions, H]
         others = self._pre_activation(obs, joint_actions) - th.bmm(buffer_own, rows)  # [n_agents, batch, H]
+        if self.own_action_head:
+            return self.head(others)
         pre = others.unsqueeze(2) + rows.unsqueeze(1)  # [n_agents, batch, max_actions, H]
         n_agents, batch, n_own, hidden = pre.shape
         return self.head(pre.reshape(n_agents, batch * n_own, hidden)).reshape(n_agents, batch, n_own)
@@ -346,6 +376,8 @@ class MultiAgentCritic(nn.Module):
         """Each agent's first-layer weights on its own one-hot action ``[n_agents, max_actions, H]`` (0 past its phases)."""
         if self.row_index is None:
             rows = self.input_layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_rows]
+            if self.input_mask is not None:  # as the first layer reads them (an own-action head reads none)
+                rows = rows * self.input_mask[self.net_of_agent.unsqueeze(1), self.own_action_rows]
         else:  # blocks: every agent's own-action block
             start = self.own_action_start
             rows = self.input_layer.weight[self.net_of_agent, start : start + self.own_action_mask.shape[1]]
@@ -370,6 +402,8 @@ class MADDPGPolicy(BasePolicy):
         the paper's), ``"neighbours"`` (its own and its neighbours', from the env's agent layout; with
         ``share_critic``, each neighbour in its slot, for traffic its compass direction) or
         ``"mean-field"`` (its own and its neighbours' mean, see :class:`MultiAgentCritic`)
+    :param own_action_head: each critic gives one value per own phase, from x and the others' actions
+        (a DQN head; see :class:`MultiAgentCritic`) instead of reading its own action as an input
     :param optimizer_class: optimizer of actors and critics (one over all stacked agents,
         element-wise equivalent to one per agent for Adam)
     :param optimizer_kwargs: optimizer keyword arguments, e.g. ``dict(weight_decay=...)`` (Table 1: 0)
@@ -392,6 +426,7 @@ class MADDPGPolicy(BasePolicy):
         share_actor: bool = False,
         share_critic: bool = False,
         critic_input: str = "joint",
+        own_action_head: bool = False,
         optimizer_class: type[th.optim.Optimizer] = th.optim.Adam,
         optimizer_kwargs: dict[str, Any] | None = None,
     ) -> None:
@@ -405,7 +440,7 @@ class MADDPGPolicy(BasePolicy):
         agent_layout.check_spaces(observation_space, action_space)
         if n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be at least 1, got {n_sub_policies}")
-        for name, flag in (("share_actor", share_actor), ("share_critic", share_critic)):
+        for name, flag in (("share_actor", share_actor), ("share_critic", share_critic), ("own_action_head", own_action_head)):
             if not isinstance(flag, bool):
                 raise ValueError(f"{name} must be True or False, got {flag!r}")
         self.agent_layout = agent_layout
@@ -419,6 +454,7 @@ class MADDPGPolicy(BasePolicy):
         self.share_actor = share_actor
         self.share_critic = share_critic
         self.critic_input = critic_input
+        self.own_action_head = own_action_head
         # The sub-policy each agent executes in predict(); MADDPG's rollouts pass their own per episode
         self.sub_policies = th.zeros(agent_layout.n_agents, dtype=th.long)
         self._build(lr_schedule)
@@ -445,7 +481,7 @@ class MADDPGPolicy(BasePolicy):
     def make_critic(self) -> MultiAgentCritic:
         """Build the (stacked or shared) centralized critics."""
         return MultiAgentCritic(
-            self.agent_layout, self.critic_arch, self.activation_fn, self.share_critic, self.critic_input
+            self.agent_layout, self.critic_arch, self.activation_fn, self.share_critic, self.critic_input, self.own_action_head
         ).to(self.device)
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
@@ -460,6 +496,7 @@ class MADDPGPolicy(BasePolicy):
             share_actor=self.share_actor,
             share_critic=self.share_critic,
             critic_input=self.critic_input,
+            own_action_head=self.own_action_head,
             optimizer_class=self.optimizer_class,
             optimizer_kwargs=self.optimizer_kwargs,
         )

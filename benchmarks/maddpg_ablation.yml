@@ -363,3 +363,16 @@ cologne8-entry-own-action-head:  # configs/maddpg.yml's cologne8 entry, each cri
     seeds: [1000, 1001]
     start: 3600
     every: 360
+
+ingolstadt21-entry-own-action-head:  # configs/maddpg.yml's ingolstadt21 entry, each critic giving one value per own phase (own_action_head)
+  learning_rate: lin_1e-3
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  critic_loss: huber
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 3600
+    every: 720

@@ -41,12 +41,13 @@ sb3_maddpg/cologne8-v0:
   # episode's policy plays two held-out SUMO seeds; the run keeps the best as best_model.zip
   # (`sb3-maddpg compare --load-best`; 3 seeds 20.82 +- 0.53 s/veh). The actors follow the exact
   # gradient of their expected Q over their phases instead of the Gumbel-softmax sample's (3 seeds:
-  # 19.81 +- 1.84; README "Tuning MADDPG")
+  # 19.81 +- 1.84), and each critic gives one value per own phase instead of reading its own action
+  # (3 seeds: 18.60 +- 0.85; README "Tuning MADDPG")
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
   actor_gradient: expected
-  policy_kwargs: "dict(critic_input='neighbours')"
+  policy_kwargs: "dict(critic_input='neighbours', own_action_head=True)"
   validation:
     seeds: [1000, 1001]
     start: 3600

@@ -15,9 +15,9 @@ command: sb3-maddpg train --scenario cologne8 --seed S --out DIR (S in 0, 1, 2),
   DIR/best_model.zip
 model_file: best_model.zip
 delay_mean:
-  0: 19.300210166177905
-  1: 21.852326490713587
-  2: 18.27133431085044
+  0: 18.740029325513195
+  1: 17.68458455522972
+  2: 19.366608015640274
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

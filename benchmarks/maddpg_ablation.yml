@@ -376,3 +376,18 @@ ingolstadt21-entry-own-action-head:  # configs/maddpg.yml's ingolstadt21 entry, 
     seeds: [1000, 1001]
     start: 3600
     every: 720
+
+grid4x4-entry-own-action-head-60ep:  # configs/maddpg.yml's grid4x4 entry over 60 episodes, validating every second episode of the second half
+  n_timesteps: 21600
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 10800
+    every: 720

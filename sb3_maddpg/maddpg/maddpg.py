@@ -355,8 +355,9 @@ class MADDPG(OffPolicyAlgorithm):
         # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7))
         logits = self.actor(data.observations, data.sub_policies)
         # the joint action in which each agent's own action is replaced: the buffer's or the actors' now
-        played = data.actions if self.other_actions == "buffer" else logits.detach().argmax(dim=-1).T
+        played = data.actions
         if self.other_actions == "policy":
+            played = logits.detach().argmax(dim=-1).T
             joint_actions = self.critic.one_hot(played)
         buffer_own = F.one_hot(played.T, logits.shape[-1]).float()
         valid = self.actor.action_mask.unsqueeze(1)

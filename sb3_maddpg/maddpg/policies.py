@@ -227,7 +227,7 @@ class MultiAgentCritic(nn.Module):
         elif own_action_head and not shared and inputs == "joint":
             mask = th.ones(n_agents, in_features, dtype=th.bool)
         if mask is not None:
-            if own_action_head:  # separate critics never read their own action (shared ones subtract it)
+            if own_action_head:  # masked critics never read their own action (shared and mean-field ones subtract it)
                 for i, start in enumerate((agent_layout.obs_dim + self.action_offsets).tolist()):
                     mask[i, start : start + agent_layout.n_actions[i]] = False
             fan_in = mask.sum(1).tolist()

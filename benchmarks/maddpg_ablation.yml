@@ -391,3 +391,18 @@ grid4x4-entry-own-action-head-60ep:  # configs/maddpg.yml's grid4x4 entry over 6
     seeds: [1000, 1001]
     start: 10800
     every: 720
+
+grid4x4-entry-own-action-head-100ep:  # configs/maddpg.yml's grid4x4 entry over 100 episodes (the issue's limit), validating every second episode of the second half
+  n_timesteps: 36000
+  learning_rate: lin_1e-3
+  gamma: 0.99
+  rollout_actions: greedy
+  exploration_fraction: 0.8
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.0
+  actor_gradient: expected
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  validation:
+    seeds: [1000, 1001]
+    start: 18000
+    every: 720

@@ -54,14 +54,16 @@ sb3_maddpg/cologne8-v0:
     every: 360
 
 sb3_maddpg/grid4x4-v0:
-  # 30 episodes of 360 decisions (10 s). Without exploration the first learned actors deadlock the
-  # grid (1452 s/veh); random actions falling from 1 to 0 over 80% of the run keep it moving. The 16
-  # lights are alike and share one actor; each critic reads its neighbourhood; rollouts play the
-  # actors' argmax (the random actions explore); gamma 0.99 (IDQN's). From episode 10 on the run
-  # keeps its best policy on two held-out seeds (3 seeds: 35.77 +- 0.45 s/veh). Each critic gives
-  # one value per own phase instead of reading its own action, and the actors follow the exact
-  # gradient of their expected Q over their phases (3 seeds: 34.51 +- 0.22; README "Tuning MADDPG")
-  n_timesteps: 10800
+  # 100 episodes of 360 decisions (10 s), the issue's limit. Without exploration the first learned
+  # actors deadlock the grid (1452 s/veh); random actions falling from 1 to 0 over 80% of the run
+  # keep it moving. The 16 lights are alike and share one actor; each critic reads its
+  # neighbourhood; rollouts play the actors' argmax (the random actions explore); gamma 0.99
+  # (IDQN's). Over 30 episodes, keeping the best policy on two held-out seeds from episode 10 on:
+  # 3 seeds 35.77 +- 0.45 s/veh. Each critic gives one value per own phase instead of reading its
+  # own action, and the actors follow the exact gradient of their expected Q over their phases
+  # (3 seeds: 34.51 +- 0.22); over 100 episodes, validating every second episode of the second
+  # half: 3 seeds 32.48 +- 0.15 (README "Tuning MADDPG")
+  n_timesteps: 36000
   policy: MlpPolicy
   learning_starts: 360
   gamma: 0.99
@@ -73,8 +75,8 @@ sb3_maddpg/grid4x4-v0:
   policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
   validation:
     seeds: [1000, 1001]
-    start: 3600
-    every: 360
+    start: 18000
+    every: 720
 
 sb3_maddpg/paper-standin-v0:
   # Decisions every 10 s instead of the paper's 1 s (the paper's 4 s yellow and 5 s min green stay):

@@ -15,9 +15,9 @@ command: sb3-maddpg train --scenario grid4x4 --seed S --out DIR (S in 0, 1, 2), 
   DIR/best_model.zip
 model_file: best_model.zip
 delay_mean:
-  0: 34.49678886625934
-  1: 34.73460964019009
-  2: 34.286137135098436
+  0: 32.62784114052953
+  1: 32.49880515953836
+  2: 32.326456211812626
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

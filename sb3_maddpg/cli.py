@@ -1,4 +1,4 @@
-"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``, ``train``, ``compare``."""
+"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``, ``train``, ``compare``, ``import-osm``."""
 
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ from rich.table import Table
 
 from sb3_maddpg.common.utils import write_json_atomic
 from sb3_maddpg.envs.errors import ScenarioError, SimulationError
+from sb3_maddpg.envs.network import Network
 
 METRIC_ROWS = (
     ("trips_completed", "trips completed", "veh"),
@@ -45,19 +46,39 @@ def cmd_scenarios(args: argparse.Namespace, console: Console) -> None:
     console.print(table)
 
 
-def _env_kwargs(args: argparse.Namespace) -> dict[str, Any]:
-    kwargs: dict[str, Any] = {}
-    if args.scenario is None:
-        if args.sumocfg:
-            kwargs["sumocfg"] = args.sumocfg
-        elif args.net_file and args.route_file:
-            kwargs.update(net_file=args.net_file, route_file=args.route_file)
-        else:
-            raise ScenarioError("give --scenario NAME, or --net-file F --route-file F (or --sumocfg F) for your own network")
-    for key in ("begin", "end", "preset", "backend"):
-        if getattr(args, key) is not None:
-            kwargs[key] = getattr(args, key)
-    return kwargs
+def add_network_args(parser: argparse.ArgumentParser) -> None:
+    """The options that name a network, the same in every command.
+
+    :param parser: the command's parser
+    """
+    where = parser.add_argument_group("network (a catalogue scenario, or your own files)")
+    where.add_argument("--scenario", help="a catalogue scenario (see `sb3-maddpg scenarios`)")
+    where.add_argument("--net-file", help="your SUMO network (.net.xml), with --route-file")
+    where.add_argument(
+        "--route-file",
+        metavar="F[,F...]",
+        help="your demand (.rou.xml); with --scenario, --sumocfg or a trained run's model: other demand for that network",
+    )
+    where.add_argument("--sumocfg", help="your .sumocfg instead of --net-file/--route-file (e.g. from import-osm)")
+    where.add_argument(
+        "--tls", metavar="ID[,ID...]", help="only these traffic lights are agents; the others run their own programs"
+    )
+    where.add_argument("--begin", type=int, help="episode start (s); default: the scenario's")
+    where.add_argument("--end", type=int, help="episode end (s); default: the scenario's or .sumocfg's, else begin + 3600")
+    where.add_argument("--preset", choices=("paper", "resco"), help="decision interval / yellow preset")
+
+
+def network_args(args: argparse.Namespace) -> tuple[Network | None, dict[str, Any], dict[str, Any]]:
+    """The network the options name (None if they name none), the demand or lights given without
+    one (for a trained run's network), and the env settings (begin, end, preset).
+
+    :param args: the parsed options of :func:`add_network_args`
+    """
+    files = {k: v for k, v in (("route_file", args.route_file), ("tls_ids", args.tls)) if v is not None}
+    settings = {key: getattr(args, key) for key in ("begin", "end", "preset") if getattr(args, key) is not None}
+    if args.scenario is None and args.net_file is None and args.sumocfg is None:
+        return None, files, settings
+    return Network.of(args.scenario, net_file=args.net_file, sumocfg=args.sumocfg, **files), {}, settings
 
 
 def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
@@ -65,8 +86,12 @@ def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
 
     if args.json and Path(args.json).is_dir():
         raise ScenarioError(f"--json {args.json} is a folder: give a file name, e.g. {Path(args.json) / 'result.json'}")
-    result = evaluate(args.controller, args.scenario, seed=args.seed, env_kwargs=_env_kwargs(args))
-    table = Table(title=f"{result['controller']} on {result['scenario']} (seed {result['seed']})")
+    network, files, settings = network_args(args)
+    if args.backend is not None:
+        settings["backend"] = args.backend
+    result = evaluate(args.controller, network, seed=args.seed, env_kwargs={**files, **settings})
+    console.print(f"{result['controller']} on {result['scenario']}, seed {result['seed']}", soft_wrap=True)
+    table = Table()
     table.add_column("metric")
     table.add_column("value", justify="right")
     table.add_column("unit")
@@ -80,21 +105,30 @@ def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
 def cmd_train(args: argparse.Namespace, console: Console) -> None:
     from sb3_maddpg.training import resumable_run, train
 
+    network, files, settings = network_args(args)
     if args.resume:
         if args.out and Path(args.out).resolve() != Path(args.resume).resolve():
             raise ValueError(f"--resume {args.resume} is the run's folder: leave out --out {args.out}")
+        if files or settings or args.net_file or args.sumocfg or args.route_file or args.tls:
+            raise ValueError(
+                f"--resume plays the network and env settings of {args.resume}/config.yml: leave out the network options"
+            )
         run, out = resumable_run(args.resume), args.resume
-        algo, scenario = args.algo or run["algo"], args.scenario or run["scenario"]
+        algo, target = args.algo or run["algo"], args.scenario
         seed = run["seed"] if args.seed is None else args.seed
-    elif args.scenario is None or args.out is None:
-        raise ValueError("give --scenario NAME and --out FOLDER, or --resume FOLDER to continue an interrupted run")
+    elif network is None or args.out is None:
+        raise ValueError(
+            "give --scenario NAME (or --net-file F --route-file F, or --sumocfg F) and --out FOLDER, "
+            "or --resume FOLDER to continue an interrupted run"
+        )
     else:
-        algo, scenario, seed, out = args.algo or "maddpg", args.scenario, args.seed or 0, args.out
+        algo, target, seed, out = args.algo or "maddpg", network, args.seed or 0, args.out
     try:
         model = train(
             algo,
-            scenario,
+            target,
             out,
+            env_kwargs=settings or None,
             config_file=args.config,
             config_key=args.config_key,
             timesteps=args.timesteps,
@@ -109,17 +143,21 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
             console.print(f"continue from the last checkpoint: sb3-maddpg train --resume {out}")
         raise
     console.print(f"saved {model} (config.yml, learning_curve.csv and tensorboard/ beside it)")
-    console.print(f"evaluate it: sb3-maddpg evaluate --scenario {scenario} --controller {model}")
+    console.print(f"evaluate it (on the network it trained on): sb3-maddpg evaluate --controller {model}", soft_wrap=True)
 
 
 def cmd_compare(args: argparse.Namespace, console: Console) -> None:
     from sb3_maddpg.compare import METRICS, compare, format_cell
 
+    network, files, settings = network_args(args)
+    if files:
+        raise ValueError("--route-file and --tls need the network they belong to: give --scenario, --net-file or --sumocfg")
     try:
         result = compare(
-            args.scenario,
+            network,
             args.algos,
             args.out,
+            env_kwargs=settings or None,
             seeds=args.seeds,
             timesteps=args.timesteps,
             load_best=args.load_best,
@@ -139,6 +177,19 @@ def cmd_compare(args: argparse.Namespace, console: Console) -> None:
     console.print(f"wrote {', '.join(p.name for p in result['files'].values())} in {args.out}")
 
 
+def cmd_import_osm(args: argparse.Namespace, console: Console) -> None:
+    from sb3_maddpg.envs.osm import import_osm
+
+    kwargs = {"seed": args.seed, "period": args.period, "begin": args.begin, "end": args.end}
+    built = import_osm(args.osm_file, args.out, overwrite=args.overwrite, **kwargs)
+    lights = built["lights"]
+    shown = ", ".join(lights[:10]) + (", ..." if len(lights) > 10 else "")
+    console.print(f"wrote {built['net']} ({len(lights)} traffic lights: {shown})", soft_wrap=True)
+    console.print(f"wrote {built['routes']} ({built['vehicles']} vehicles, seed {args.seed})", soft_wrap=True)
+    console.print(f"wrote {built['config']}", soft_wrap=True)
+    console.print(f"train on it: sb3-maddpg train --sumocfg {built['config']} --out runs/my-map", soft_wrap=True)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``sb3-maddpg``."""
     parser = argparse.ArgumentParser(prog="sb3-maddpg", description=__doc__)
@@ -146,33 +197,29 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_parser("scenarios", help="list the scenario catalogue").set_defaults(func=cmd_scenarios)
 
     ev = sub.add_parser("evaluate", help="play one episode with a controller and print its metrics")
-    where = ev.add_argument_group("network (a catalogue scenario, or your own files)")
-    where.add_argument("--scenario", help="a catalogue scenario (see `sb3-maddpg scenarios`)")
-    where.add_argument("--net-file", help="your SUMO network (.net.xml)")
-    where.add_argument("--route-file", help="your demand (.rou.xml)")
-    where.add_argument("--sumocfg", help="your .sumocfg instead of --net-file/--route-file")
-    where.add_argument("--begin", type=int, help="episode start (s); default: the scenario's")
-    where.add_argument("--end", type=int, help="episode end (s); default: the scenario's")
-    where.add_argument("--preset", choices=("paper", "resco"), help="decision interval / yellow preset")
-    where.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API (default libsumo)")
+    add_network_args(ev)
+    ev.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API (default libsumo)")
     ev.add_argument(
         "--controller",
         required=True,
-        help="fixed | max-pressure | random | PATH.zip (a trained model) | pretrained:maddpg (shipped for --scenario)",
+        help="fixed | max-pressure | random | PATH.zip (a trained model; without network options it plays the "
+        "network its run trained on) | pretrained:maddpg (shipped for --scenario)",
     )
     ev.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
     ev.add_argument("--json", help="also write the metrics and the per-minute series to this JSON file")
     ev.set_defaults(func=cmd_evaluate)
 
-    tr = sub.add_parser("train", help="train a learner on a scenario and save it (or resume an interrupted training)")
+    tr = sub.add_parser("train", help="train a learner on a network and save it (or resume an interrupted training)")
     tr.add_argument(
         "--algo",
         help="the learner: maddpg (default), dqn (centralized, one agent for all lights), "
         "idqn (DQN shared by the lights), ddpg (DDPG shared by the lights)",
     )
-    tr.add_argument("--scenario", help="a catalogue scenario (see `sb3-maddpg scenarios`); required unless --resume")
+    add_network_args(tr)
     tr.add_argument("-c", "--config", help="hyperparameter YAML in rl-zoo format (default: configs/<algo>.yml)")
-    tr.add_argument("--config-key", help="entry of the YAML to use (default: the scenario's, e.g. `paper` for Table 1)")
+    tr.add_argument(
+        "--config-key", help="entry of the YAML to use (default: the scenario's, else `default`; `paper` for Table 1)"
+    )
     tr.add_argument("--timesteps", type=int, help="override the config's n_timesteps")
     tr.add_argument("--seed", type=int, help="seed (default 0)")
     tr.add_argument(
@@ -194,7 +241,7 @@ def build_parser() -> argparse.ArgumentParser:
     tr.set_defaults(func=cmd_train)
 
     cp = sub.add_parser("compare", help="train learners on one budget, evaluate all controllers, write the table and Fig. 6")
-    cp.add_argument("--scenario", required=True, help="a catalogue scenario (see `sb3-maddpg scenarios`)")
+    add_network_args(cp)
     cp.add_argument(
         "--algos",
         default=None,
@@ -202,7 +249,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     cp.add_argument("--timesteps", type=int, help="every learner's budget (default: configs/maddpg.yml's n_timesteps)")
     cp.add_argument("--seeds", default="0,1,2", help="training and evaluation seeds (default 0,1,2)")
-    cp.add_argument("--out", required=True, help="the comparison's folder; an existing one is resumed")
+    cp.add_argument(
+        "--out", required=True, help="the comparison's folder; an existing one is resumed (no network options needed)"
+    )
     cp.add_argument(
         "--load-best",
         action="store_true",
@@ -210,6 +259,16 @@ def build_parser() -> argparse.ArgumentParser:
     )
     cp.add_argument("--no-progress", action="store_true", help="no progress bars")
     cp.set_defaults(func=cmd_compare)
+
+    osm = sub.add_parser("import-osm", help="build a scenario folder (network, demand, .sumocfg) from an OpenStreetMap map")
+    osm.add_argument("osm_file", metavar="MAP.osm", help="the OpenStreetMap extract (.osm XML)")
+    osm.add_argument("--out", required=True, help="the scenario folder to write")
+    osm.add_argument("--seed", type=int, default=0, help="seed of the random demand (default 0)")
+    osm.add_argument("--period", type=float, default=2.0, help="seconds between departures (default 2)")
+    osm.add_argument("--begin", type=float, default=0.0, help="first departure and episode start (s, default 0)")
+    osm.add_argument("--end", type=float, default=3600.0, help="last departure and episode end (s, default 3600)")
+    osm.add_argument("--overwrite", action="store_true", help="replace the files of an earlier import in --out")
+    osm.set_defaults(func=cmd_import_osm)
     return parser
 
 

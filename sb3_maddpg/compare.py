@@ -1,10 +1,11 @@
 """Compare controllers on one scenario: the paper's table and Fig. 6(a)-(d).
 
-``compare(scenario, controllers, out_dir)`` trains every learner of ``training.ALGOS`` it is given
+``compare(network, controllers, out_dir)`` trains every learner of ``training.ALGOS`` it is given
 with the same budget, evaluates every controller (learners and the rule-based ``fixed``,
 ``max-pressure``, ``random``) on the same seeds, and writes into ``out_dir``::
 
-    compare.json                     the settings (scenario, controllers, seeds, budget, env settings, versions)
+    compare.json                     the settings (network and its files' SHA-256, controllers, seeds, budget,
+                                     env settings, versions)
     models/<algo>/seed<S>/           train()'s output: model.zip, config.yml, learning_curve.csv, tensorboard/
     models/<algo>/seed<S>/diverged.json   only when that training diverged (NaN)
     evals/<controller>/seed<S>.json  evaluate()'s result (metrics and per-minute series)
@@ -21,14 +22,17 @@ Rules of the comparison:
   ``n_timesteps`` is ignored.
 - **Environment settings**: every controller runs under the same ``env_kwargs``: those of the MADDPG
   configuration of the scenario (its ``default`` entry updated by the scenario's entry, as
-  ``sb3-maddpg train`` resolves it without ``--config-key``). A learner whose own configuration
+  ``sb3-maddpg train`` resolves it without ``--config-key``; your own files get the ``default``
+  entry), updated by the ``env_kwargs`` given (``--begin``, ``--end``, ``--preset``). A learner whose own configuration
   asks for other settings is refused before anything runs (a ``ConfigError``): it would train on
   one problem and be scored on another, or not fit the evaluation env at all. So is a trained run
   (resumed) whose ``config.yml`` records other settings, e.g. catalogue defaults changed since.
 - **Resume**: a training is done once its ``model.zip`` exists (``train`` writes it atomically,
   last) or its ``diverged.json`` does; an evaluation once its JSON exists and is newer than the
-  model. A second call with the same ``out_dir`` redoes nothing that is done; a folder holding a
-  comparison with another scenario, budget or env settings is refused.
+  model. A second call with the same ``out_dir`` redoes nothing that is done (and needs no network
+  arguments: compare.json names the network, its files checked against their SHA-256); a folder
+  holding a comparison with another network, budget or env settings is refused, and so is a trained
+  run there that recorded another network.
 - **Best models**: with ``load_best`` (rl-zoo's ``--load-best``), a learner whose configuration
   validates (a ``validation`` entry, :mod:`sb3_maddpg.validation`) is evaluated by the run's
   ``best_model.zip``, the policy of lowest delay on held-out seeds; the others by ``model.zip``, the
@@ -60,9 +64,12 @@ from sb3_maddpg import config as cfg
 from sb3_maddpg import plotting, training
 from sb3_maddpg.common.utils import write_json_atomic, write_text_atomic
 from sb3_maddpg.envs.errors import ScenarioError
+from sb3_maddpg.envs.joint_env import make_parallel_env
+from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import catalogue_settings
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.evaluation.runner import controller_names
+from sb3_maddpg.runs import load_run_config, versions
 from sb3_maddpg.validation import BEST_MODEL
 
 # (evaluate()'s key, results.csv prefix, results.md header, number format)
@@ -76,6 +83,7 @@ METRICS = (
 CSV_FIELDS = ("controller", "n_seeds", *(f"{p}_{s}" for _, p, _, _ in METRICS for s in ("mean", "std")), "status")
 # compare.json entries that must match for a folder's results to be reused.
 SETTINGS_KEYS = ("scenario", "timesteps", "env_kwargs")
+COMPARE_JSON = "compare.json"
 
 
 @dataclass(frozen=True)
@@ -148,54 +156,108 @@ def parse_seeds(value: str | Sequence[int]) -> list[int]:
     return list(dict.fromkeys(seeds))
 
 
-def learner_config(algo: str, scenario: str) -> dict[str, Any]:
+def learner_config(algo: str, scenario: str | None) -> dict[str, Any]:
     """A learner's hyperparameters for a scenario, resolved as ``train`` does without ``config_key``.
 
     :param algo: a name of ``training.ALGOS``
-    :param scenario: the catalogue scenario
+    :param scenario: the catalogue scenario, or None for your own files (the ``default`` entry)
     """
     path = training.default_config_file(algo)
-    return cfg.resolve(cfg.load_file(path), scenario, training.algo_spec(algo).load_class(), source=str(path))
+    algo_class = training.algo_spec(algo).load_class()
+    return cfg.resolve(cfg.load_file(path), scenario or "default", algo_class, source=str(path))
 
 
-def resolve_settings(scenario: str, controllers: Sequence[str], seeds: Sequence[int], timesteps: int | None) -> dict:
+def resolve_settings(
+    network: str | Network,
+    controllers: Sequence[str],
+    seeds: Sequence[int],
+    timesteps: int | None,
+    env_kwargs: Mapping[str, Any] | None = None,
+) -> dict:
     """The settings of a comparison; refuses learners whose configuration wants other env settings.
 
-    :param scenario: the catalogue scenario
+    :param network: a catalogue scenario's name or a :class:`~sb3_maddpg.envs.network.Network`
     :param controllers: from :func:`parse_controllers`
     :param seeds: from :func:`parse_seeds`
     :param timesteps: the training budget of every learner (default: MADDPG's ``n_timesteps``)
+    :param env_kwargs: env settings over the configuration's (``begin``, ``end``, ``preset``, ...)
     """
+    network = Network.of(network)
+    scenario = network.scenario
     reference = learner_config("maddpg", scenario)
-    env_kwargs = reference["env_kwargs"]
+    overrides = dict(env_kwargs or {})
+    env_kwargs = {**reference["env_kwargs"], **overrides}
     budget = int(timesteps if timesteps is not None else reference.get("n_timesteps", 10_000))
     if budget < 1:
         raise cfg.ConfigError(f"--timesteps must be >= 1, got {budget}")
     for algo in (c for c in controllers if c in training.ALGOS):
-        own = learner_config(algo, scenario)["env_kwargs"]
+        own = {**learner_config(algo, scenario)["env_kwargs"], **overrides}
         if own != env_kwargs:
             raise cfg.ConfigError(
-                f"configs/{algo}.yml asks for env settings {own} on {scenario}, but the comparison runs every controller "
-                f"under configs/maddpg.yml's {env_kwargs}: make the two entries' env_kwargs agree"
+                f"configs/{algo}.yml asks for env settings {own} on {network.label}, but the comparison runs every "
+                f"controller under configs/maddpg.yml's {env_kwargs}: make the two entries' env_kwargs agree"
             )
+    source = f"configs/maddpg.yml [{scenario or 'default'}]" + (" and the command line" if overrides else "")
     return {
-        "scenario": scenario,
+        "scenario": network.label,
+        "network": network.record(),
         "controllers": list(controllers),
         "learners": [c for c in controllers if c in training.ALGOS],
         "seeds": list(seeds),
         "timesteps": budget,
         "env_kwargs": env_kwargs,
-        "env_kwargs_source": f"configs/maddpg.yml [{scenario}]",
+        "env_overrides": overrides,
+        "env_kwargs_source": source,
         "seed_rule": "a learner trained with seed S is evaluated with seed S; rule-based controllers on the same seeds",
     }
 
 
-def _check_resumable(layout: Layout, settings: Mapping[str, Any]) -> None:
-    path = layout.root / "compare.json"
+def _file_digests(record: Mapping[str, Any] | None) -> list[tuple[str, str]]:
+    """(role, SHA-256) of each file of a network record: what makes two networks the same."""
+    return [(f.get("role"), f.get("sha256")) for f in (record or {}).get("files", [])]
+
+
+def read_settings(out_dir: str | Path) -> dict[str, Any] | None:
+    """The compare.json of a comparison folder, or None if it has none.
+
+    :param out_dir: the comparison's folder
+    """
+    path = Path(out_dir) / COMPARE_JSON
     if not path.is_file():
+        return None
+    try:
+        settings = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        problem = " ".join(str(exc).split())
+        raise cfg.ConfigError(f"{path} cannot be read ({problem}): restore it, or use another --out") from None
+    if not isinstance(settings, dict):
+        raise cfg.ConfigError(f"{path} is not the settings of a comparison: restore it, or use another --out")
+    return settings
+
+
+def folder_network(out_dir: str | Path) -> Network:
+    """The network of the comparison in a folder (to resume it without naming it again), its files checked.
+
+    :param out_dir: the comparison's folder
+    """
+    settings = read_settings(out_dir)
+    if settings is None:
+        raise cfg.ConfigError(
+            f"{out_dir} holds no comparison to resume (no {COMPARE_JSON}): name the network with --scenario, "
+            "--net-file/--route-file or --sumocfg"
+        )
+    if settings.get("network") is not None:
+        return Network.from_record(settings["network"], str(Path(out_dir) / COMPARE_JSON))
+    return Network.of(settings.get("scenario"))
+
+
+def _check_resumable(layout: Layout, settings: Mapping[str, Any]) -> None:
+    previous = read_settings(layout.root)
+    if previous is None:
         return
-    previous = json.loads(path.read_text())
     changed = [f"{k}: {previous.get(k)!r} there, {settings[k]!r} now" for k in SETTINGS_KEYS if previous.get(k) != settings[k]]
+    if "network" in previous and _file_digests(previous["network"]) != _file_digests(settings["network"]):
+        changed.append("the network's or demand's files differ (SHA-256)")
     if changed:
         raise cfg.ConfigError(
             f"{layout.root} holds a comparison with other settings ({'; '.join(changed)}): use another --out or those settings"
@@ -212,13 +274,19 @@ def _check_trained_settings(layout: Layout, settings: Mapping[str, Any]) -> None
     :param layout: the comparison's files
     :param settings: from :func:`resolve_settings`
     """
-    scenario, env_kwargs = settings["scenario"], settings["env_kwargs"]
+    scenario, env_kwargs = settings["network"]["scenario"], settings["env_kwargs"]
     now = {**catalogue_settings(scenario, env_kwargs.get("preset")), **env_kwargs}
     for algo in settings["learners"]:
         for seed in settings["seeds"]:
-            run = training.load_run_config(layout.model(algo, seed))
+            run = load_run_config(layout.model(algo, seed))
             if run is None or not layout.model(algo, seed).is_file():
                 continue
+            recorded = run.get("network")
+            if recorded is not None and _file_digests(recorded) != _file_digests(settings["network"]):
+                raise cfg.ConfigError(
+                    f"{layout.run_dir(algo, seed)} was trained on another network or demand ({recorded.get('name')!r}, "
+                    f"not {settings['scenario']!r}): move that run away (compare retrains it) or use another --out"
+                )
             own = run["hyperparams"].get("env_kwargs", {})
             trained = {**(run.get("scenario_settings") or now), **own}  # runs before the record: its env_kwargs only
             changed = [
@@ -246,7 +314,9 @@ def _has_finite_weights(model_path: Path, algo: str) -> bool:
     return all(bool(th.isfinite(p).all()) for p in model.policy.parameters())
 
 
-def train_learner(layout: Layout, algo: str, settings: Mapping[str, Any], seed: int, progress_bar: bool) -> bool:
+def train_learner(
+    layout: Layout, algo: str, settings: Mapping[str, Any], seed: int, progress_bar: bool, network: Network
+) -> bool:
     """Train one learner on one seed unless done; return False if this training diverged.
 
     :param layout: the comparison's files
@@ -254,6 +324,7 @@ def train_learner(layout: Layout, algo: str, settings: Mapping[str, Any], seed: 
     :param settings: from :func:`resolve_settings`
     :param seed: the training seed
     :param progress_bar: show SB3's progress bar
+    :param network: the comparison's network
     """
     marker = layout.diverged(algo, seed)
     if marker.is_file():
@@ -265,8 +336,9 @@ def train_learner(layout: Layout, algo: str, settings: Mapping[str, Any], seed: 
     try:
         training.train(
             algo,
-            settings["scenario"],
+            network,
             layout.run_dir(algo, seed),
+            env_kwargs=settings.get("env_overrides"),
             timesteps=settings["timesteps"],
             seed=seed,
             progress_bar=progress_bar,
@@ -284,13 +356,16 @@ def train_learner(layout: Layout, algo: str, settings: Mapping[str, Any], seed: 
     return False
 
 
-def evaluate_controller(layout: Layout, controller: str, settings: Mapping[str, Any], seed: int) -> dict[str, Any] | None:
+def evaluate_controller(
+    layout: Layout, controller: str, settings: Mapping[str, Any], seed: int, network: Network
+) -> dict[str, Any] | None:
     """Evaluate one controller on one seed unless done; None for a learner whose training diverged.
 
     :param layout: the comparison's files
     :param controller: a rule-based controller's name or a learner's
     :param settings: from :func:`resolve_settings`
     :param seed: the evaluation seed (a learner's model of the same training seed is used)
+    :param network: the comparison's network
     """
     path = layout.evaluation(controller, seed)
     learner = controller in training.ALGOS
@@ -304,7 +379,7 @@ def evaluate_controller(layout: Layout, controller: str, settings: Mapping[str, 
         if model is None or Path(done.get("model") or "").name == model.name:
             return done
     target = str(model) if model is not None else controller
-    result = evaluate(target, settings["scenario"], seed=seed, env_kwargs=settings["env_kwargs"])
+    result = evaluate(target, network, seed=seed, env_kwargs=settings["env_kwargs"])
     result = {**result, "controller": controller, "model": str(model) if model is not None else None}
     write_json_atomic(path, result)
     return json.loads(path.read_text())  # what a resumed run reads: NaN as null
@@ -460,10 +535,11 @@ class _Plan:
 
 
 def compare(
-    scenario: str,
+    network: str | Network | None,
     controllers: str | Sequence[str] | None,
     out_dir: str | Path,
     *,
+    env_kwargs: Mapping[str, Any] | None = None,
     seeds: str | Sequence[int] = (0, 1, 2),
     timesteps: int | None = None,
     load_best: bool = False,
@@ -474,10 +550,12 @@ def compare(
 
     Returns the settings, the table's rows and the written files.
 
-    :param scenario: the catalogue scenario
+    :param network: a catalogue scenario's name or a :class:`~sb3_maddpg.envs.network.Network`; None
+        resumes the comparison in ``out_dir`` on its recorded network (and env settings)
     :param controllers: rule-based controllers and learners (``"fixed,max-pressure,maddpg"`` or a list;
         None: :func:`default_controllers`)
     :param out_dir: the comparison's folder (created, or resumed)
+    :param env_kwargs: env settings over the MADDPG configuration's (``begin``, ``end``, ``preset``, ...)
     :param seeds: training and evaluation seeds
     :param timesteps: every learner's training budget (default: MADDPG's ``n_timesteps`` for the scenario)
     :param load_best: evaluate the ``best_model.zip`` of learners that validate (see the module docstring)
@@ -485,11 +563,17 @@ def compare(
     :param console: where the progress bar is drawn (default: rich's)
     """
     names, seed_list = parse_controllers(controllers), parse_seeds(seeds)
-    settings = {**resolve_settings(scenario, names, seed_list, timesteps), "load_best": load_best}
+    if network is None:
+        network = folder_network(out_dir)
+        if env_kwargs is None:
+            env_kwargs = (read_settings(out_dir) or {}).get("env_overrides")
+    network = Network.of(network)
+    settings = {**resolve_settings(network, names, seed_list, timesteps, env_kwargs), "load_best": load_best}
+    make_parallel_env(network, **settings["env_kwargs"]).close()  # bad files or lights fail before anything is written
     layout = Layout(Path(out_dir))
     _check_resumable(layout, settings)
     _check_trained_settings(layout, settings)
-    write_json_atomic(layout.root / "compare.json", {**settings, "versions": training.versions()})
+    write_json_atomic(layout.root / COMPARE_JSON, {**settings, "versions": versions()})
 
     learners = settings["learners"]
     plan = _Plan(len(learners) * len(seed_list) + len(names) * len(seed_list), progress, console)
@@ -500,17 +584,17 @@ def compare(
                 plan.step(f"train {algo} (seed {seed})")
                 fresh = not layout.model(algo, seed).is_file() and not layout.diverged(algo, seed).is_file()
                 with plan.paused() if (fresh and progress) else nullcontext():
-                    train_learner(layout, algo, settings, seed, progress_bar=progress)
+                    train_learner(layout, algo, settings, seed, progress, network)
                 plan.done()
         for name in names:
             for seed in seed_list:
                 plan.step(f"evaluate {name} (seed {seed})")
-                results[name][seed] = evaluate_controller(layout, name, settings, seed)
+                results[name][seed] = evaluate_controller(layout, name, settings, seed, network)
                 plan.done()
 
     rows = summarize(results)
     csv_path, md_path = write_table(layout, rows, settings)
     curves = {a: [read_learning_curve(layout.run_dir(a, s) / "learning_curve.csv") for s in seed_list] for a in learners}
     series = {n: [r["series"] for r in per_seed.values() if r and r.get("series")] for n, per_seed in results.items()}
-    figures = plotting.plot_comparison(layout.root, curves, series, scenario=scenario, controllers=names)
+    figures = plotting.plot_comparison(layout.root, curves, series, scenario=network.label, controllers=names)
     return {"settings": settings, "rows": rows, "files": {"csv": csv_path, "md": md_path, **figures}}

@@ -10,8 +10,6 @@ hyperparameters, the environment settings, the seed and the package versions), t
 from __future__ import annotations
 
 import csv
-import importlib.metadata
-import platform
 import shutil
 import time
 from collections.abc import Callable
@@ -38,7 +36,9 @@ from sb3_maddpg.checkpoint import (
 )
 from sb3_maddpg.common.utils import copy_atomic, data_dir, write_text_atomic
 from sb3_maddpg.envs.joint_env import make_env
+from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import catalogue_settings, trained_settings
+from sb3_maddpg.runs import load_run_config, run_network, versions
 from sb3_maddpg.validation import FILES as VALIDATION_FILES
 from sb3_maddpg.validation import ValidationCallback, ValidationSettings
 from sb3_maddpg.validation import remove_leftovers as remove_validation_leftovers
@@ -148,17 +148,6 @@ def default_config_file(algo: str) -> Path:
     return data_dir("configs", "configs") / f"{algo}.yml"
 
 
-def versions() -> dict[str, str]:
-    """Versions of Python and of the packages a result depends on."""
-    out = {"python": platform.python_version()}
-    for dist in ("sb3-maddpg", "stable-baselines3", "torch", "gymnasium", "libsumo", "eclipse-sumo", "pettingzoo"):
-        try:
-            out[dist] = importlib.metadata.version(dist)
-        except importlib.metadata.PackageNotFoundError:
-            out[dist] = "not installed"
-    return out
-
-
 class LearningCurveCallback(BaseCallback):
     """Appends one CSV row per finished training episode (Monitor's episode statistics plus the traffic's health).
 
@@ -233,15 +222,15 @@ class LearningCurveCallback(BaseCallback):
             file.close()
 
 
-def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int | None) -> VecEnv:
+def make_vec_env(algo: str, scenario: str | None, env_kwargs: dict[str, Any], n_envs: int, seed: int | None) -> VecEnv:
     """The training VecEnv: ``n_envs`` simulations, each SUMO in its own process when n_envs > 1.
 
     Joint envs draw their episode seeds through :class:`~sb3_maddpg.checkpoint.EpisodeSeeds`, so
     that checkpoints can save where each env's seed stream is.
 
     :param algo: the algorithm (decides the env: joint envs with its wrapper, or its own VecEnv)
-    :param scenario: the catalogue scenario
-    :param env_kwargs: arguments of :func:`sb3_maddpg.make_env`
+    :param scenario: the catalogue scenario, or None (``env_kwargs`` name the files)
+    :param env_kwargs: arguments of :func:`sb3_maddpg.make_env` (with the network's files)
     :param n_envs: number of parallel simulations
     :param seed: base seed (env i gets seed + i); None: no seed (a resumed run restores the envs' seed streams)
     """
@@ -268,9 +257,10 @@ def make_vec_env(algo: str, scenario: str, env_kwargs: dict[str, Any], n_envs: i
 
 def train(
     algo: str,
-    scenario: str,
+    network: str | Network | None,
     out_dir: str | Path,
     *,
+    env_kwargs: dict[str, Any] | None = None,
     config_file: str | Path | None = None,
     config_key: str | None = None,
     timesteps: int | None = None,
@@ -280,21 +270,25 @@ def train(
     progress_bar: bool = True,
     verbose: int = 0,
 ) -> Path:
-    """Train an algorithm on a scenario and save everything into ``out_dir``; return the model's path.
+    """Train an algorithm on a network and save everything into ``out_dir``; return the model's path.
 
     With ``resume``, an interrupted run continues from the last complete checkpoint in
     ``out_dir/checkpoint/``: model, replay buffer, counters and random generators as they were, the
     learning curve cut back to the checkpoint's episodes, until the run's total ``n_timesteps``. The
     settings are the run's (``config.yml`` and the saved model; the hyperparameter file is not read
-    again); ``algo``, ``scenario``, ``seed`` and any of ``config_file``, ``config_key``,
-    ``timesteps`` given must match them. The episode interrupted by the kill is lost: each env
+    again) and so is the network (``config.yml``'s record, its files checked against their SHA-256);
+    ``algo``, a scenario name, ``seed`` and any of ``config_file``, ``config_key``, ``timesteps``
+    given must match them. The episode interrupted by the kill is lost: each env
     starts it again from its beginning (same SUMO seed for MADDPG and DQN, whose resumed run then
     retraces the uninterrupted one when the checkpoint fell on an episode end; a new seed for the
     shared baselines, whose SuperSuit envs do not expose their seed streams).
 
     :param algo: ``maddpg``, or a baseline: ``dqn`` (centralized), ``idqn``, ``ddpg`` (shared by the intersections)
-    :param scenario: the catalogue scenario
+    :param network: a catalogue scenario's name or a :class:`~sb3_maddpg.envs.network.Network`
+        (your files, a scenario with other demand, a subset of the lights); None with ``resume``
     :param out_dir: the output folder
+    :param env_kwargs: env settings over the entry's ``env_kwargs`` (``begin``, ``end``, ``preset``, ...);
+        recorded with them
     :param config_file: the hyperparameter YAML (default: ``configs/<algo>.yml``)
     :param config_key: the entry to use (default: the scenario's, else ``default``)
     :param timesteps: override of the entry's ``n_timesteps`` (network decisions, summed over parallel simulations)
@@ -311,8 +305,11 @@ def train(
     checkpoints = out / "checkpoint"
     checkpoint: Checkpoint | None = None
     if resume:
+        if isinstance(network, Network) or env_kwargs:
+            raise CheckpointError(f"a resumed run plays the network and env settings of {out / 'config.yml'}: leave them out")
         given = {"config_file": config_file, "config_key": config_key, "n_timesteps": timesteps}
-        run = resumable_run(out, algo=algo, scenario=scenario, seed=seed, **given)
+        run = resumable_run(out, algo=algo, scenario=network, seed=seed, **given)
+        net = run_network(run, out / "config.yml")
         checkpoint = latest_checkpoint(checkpoints)
         if checkpoint is None:
             raise CheckpointError(
@@ -323,11 +320,14 @@ def train(
         if checkpoint_every is None:
             checkpoint_every = run.get("checkpoint_every")
     else:
+        net = Network.of(network)
         config_file = Path(config_file) if config_file else default_config_file(algo)
         data = cfg.load_file(config_file)
         if config_key is not None:
             cfg.check_key(data, config_key, str(config_file))
-        hyperparams = cfg.resolve(data, config_key or scenario, algo_class, source=str(config_file))
+        entry = config_key or net.scenario or "default"
+        hyperparams = cfg.resolve(data, entry, algo_class, source=str(config_file))
+        hyperparams["env_kwargs"] = {**hyperparams["env_kwargs"], **(env_kwargs or {})}
         n_timesteps = int(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
         if n_timesteps < 1:
             raise cfg.ConfigError(f"the number of timesteps must be >= 1, got {n_timesteps}")
@@ -338,13 +338,14 @@ def train(
             )
     validation = hyperparams.get("validation")
     if validation is not None:
-        where = f"{config_file} [{config_key or scenario}]" if not resume else f"{out / 'config.yml'}"
+        where = f"{config_file} [{entry}]" if not resume else f"{out / 'config.yml'}"
         validation = ValidationSettings.from_config(validation, where)
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
-    env_kwargs, n_envs = hyperparams["env_kwargs"], hyperparams.get("n_envs", 1)
+    scenario, settings, n_envs = net.scenario, hyperparams["env_kwargs"], hyperparams.get("n_envs", 1)
     if checkpoint is not None:  # the catalogue's defaults the run started under, if they changed since
-        env_kwargs = trained_settings(env_kwargs, run.get("scenario_settings"), run["scenario"], scenario, None)
+        settings = trained_settings(settings, run.get("scenario_settings"), run["scenario"], scenario, None)
+    env_kwargs = {**settings, **net.env_kwargs()}  # what every env of the run is built from
     venv = make_vec_env(algo, scenario, env_kwargs, n_envs, seed if checkpoint is None else checkpoint.env_seed(seed))
     # SB3 counts a timestep per VecEnv entry: one per network on the joint env, one per agent for the
     # shared baselines; n_timesteps counts network decisions, so every algorithm gets the same simulation budget.
@@ -379,7 +380,8 @@ def train(
                 "hyperparams": {k: v for k, v in hyperparams.items() if k != "policy_kwargs"},
                 "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
                 # the catalogue's defaults this run trained under: evaluation keeps them if they change later
-                "scenario_settings": catalogue_settings(scenario, env_kwargs.get("preset")),
+                "scenario_settings": catalogue_settings(scenario, settings.get("preset")),
+                "network": net.record(),
                 "versions": versions(),
             }
             write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
@@ -432,21 +434,4 @@ def resumable_run(out_dir: str | Path, **expected: Any) -> dict[str, Any]:
                 f"the run in {out} has {key} {run.get(key)!r}, not {value!r}: resume it without that setting "
                 "(its config.yml has the run's), or train into another folder"
             )
-    return run
-
-
-def load_run_config(model_path: str | Path) -> dict[str, Any] | None:
-    """The ``config.yml`` written beside a trained model, or None if there is none.
-
-    :param model_path: the model's .zip
-    """
-    path = Path(model_path).with_name("config.yml")
-    if not path.is_file():
-        return None
-    try:
-        run = yaml.safe_load(path.read_text())
-    except yaml.YAMLError:
-        run = None
-    if not isinstance(run, dict) or "algo" not in run or not isinstance(run.get("hyperparams"), dict):
-        raise cfg.ConfigError(f"{path} is not a run configuration written by `sb3-maddpg train`: restore or remove it")
     return run

@@ -9,12 +9,13 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import pytest
 import torch as th
 import yaml
-from conftest import Interrupted
+from conftest import Interrupted, tiny_files
 
 from sb3_maddpg import checkpoint
 from sb3_maddpg.cli import main
@@ -93,9 +94,11 @@ def session_processes(sid: int) -> list[int]:
     return found
 
 
-def kill_after_a_checkpoint(out: Path, algo: str, conf: Path, timesteps: int, every: int) -> dict:
+def kill_after_a_checkpoint(
+    out: Path, algo: str, conf: Path, timesteps: int, every: int, network: Sequence[str] = ("--scenario", "tiny")
+) -> dict:
     """Start `sb3-maddpg train` and SIGKILL it once it trained past a complete checkpoint; return its manifest."""
-    cmd = [sys.executable, "-m", "sb3_maddpg.cli", "train", "--algo", algo, "--scenario", "tiny", "-c", str(conf)]
+    cmd = [sys.executable, "-m", "sb3_maddpg.cli", "train", "--algo", algo, *network, "-c", str(conf)]
     cmd += ["--timesteps", str(timesteps), "--checkpoint-every", str(every), "--out", str(out), "--no-progress"]
     log = out.parent / f"{out.name}.log"
     with log.open("w") as output:
@@ -213,7 +216,7 @@ def test_nothing_to_resume_is_a_one_line_error(tmp_path: Path, conf: Path, monke
     assert "no complete checkpoint" in error("--resume", str(out))
     assert main(["train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "30", "--out", str(out), "--no-progress"]) == 0
     assert not (out / "checkpoint").exists()  # a new run clears what the old one left
-    assert "give --scenario NAME and --out FOLDER" in error()
+    assert "give --scenario NAME (or --net-file F --route-file F, or --sumocfg F) and --out FOLDER" in error()
 
 
 def test_resume_refuses_other_settings_and_a_new_run_keeps_the_checkpoint(
@@ -230,3 +233,22 @@ def test_resume_refuses_other_settings_and_a_new_run_keeps_the_checkpoint(
     assert "has n_timesteps 150, not 300" in error("--resume", str(out), "--timesteps", "300")
     assert "--resume" in error("--scenario", "tiny", "-c", str(conf), "--out", str(out))  # would overwrite the run
     assert checkpoint.latest_checkpoint(out / "checkpoint") is not None
+
+
+def test_killed_training_on_own_files_resumes_on_the_recorded_network(tmp_path: Path, one_thread: None, capsys) -> None:
+    net, routes = tiny_files(tmp_path, name="mine")
+    conf = tmp_path / "own.yml"
+    conf.write_text(yaml.safe_dump({"default": CONFIG}))  # own files get the `default` entry
+    out, total = tmp_path / "run", 10 * EPISODE
+    own = ("--net-file", str(net), "--route-file", str(routes), "--end", "300")  # the demand's window (default: 1 h)
+    kill_after_a_checkpoint(out, "maddpg", conf, total, 2 * EPISODE, own)
+    assert main(["train", "--resume", str(out), "--no-progress"]) == 0, capsys.readouterr().err
+    assert checkpoint_free_model_steps(out) == total
+    run = yaml.safe_load((out / "config.yml").read_text())
+    assert run["scenario"] is None and [f["path"] for f in run["network"]["files"]] == [str(net), str(routes)]
+
+
+def checkpoint_free_model_steps(out: Path) -> int:
+    """The finished run's timesteps (its checkpoints removed, as a finished run leaves it)."""
+    assert not (out / "checkpoint").exists()
+    return algo_spec("maddpg").load_class().load(out / "model.zip", device="cpu").num_timesteps

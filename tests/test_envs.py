@@ -433,7 +433,7 @@ def test_unknown_scenario_suggests_the_right_name() -> None:
         ({"render_mode": "rgb_array"}, ScenarioError, "unsupported render_mode 'rgb_array'"),
         ({"preset": "fast"}, ScenarioError, "unknown preset 'fast'"),
         ({"backend": "sumo"}, ValueError, "unknown backend 'sumo'"),
-        ({"net_file": TINY_NET}, ValueError, "not both"),
+        ({"net_file": TINY_NET}, ValueError, "give one network"),
     ],
 )
 def test_bad_settings(kwargs: dict, error: type, match: str) -> None:
@@ -442,9 +442,9 @@ def test_bad_settings(kwargs: dict, error: type, match: str) -> None:
 
 
 def test_missing_or_conflicting_inputs() -> None:
-    with pytest.raises(ScenarioError, match="needs net_file and route_file"):
+    with pytest.raises(ScenarioError, match="needs its demand"):
         make_env(net_file=TINY_NET)
-    with pytest.raises(ScenarioError, match="either sumocfg or net_file"):
+    with pytest.raises(ScenarioError, match="give one network"):
         make_env(sumocfg=TINY_CFG, net_file=TINY_NET, route_file=TINY_ROUTES)
 
 

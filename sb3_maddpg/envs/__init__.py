@@ -4,12 +4,14 @@ import gymnasium as gym
 
 from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWarning
 from sb3_maddpg.envs.joint_env import JointTrafficEnv, make_env, make_parallel_env
+from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import PRESETS, Scenario, catalogue, get_scenario
 from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
 
 __all__ = [
     "PRESETS",
     "JointTrafficEnv",
+    "Network",
     "Scenario",
     "ScenarioError",
     "SimulationError",

@@ -9,6 +9,7 @@ import gymnasium as gym
 import numpy as np
 
 from sb3_maddpg.common.agent_layout import AgentLayout
+from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import get_scenario, preset_settings
 from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
 
@@ -65,37 +66,41 @@ class JointTrafficEnv(gym.Env):
 
 
 def make_parallel_env(
-    scenario: str | None = None,
+    scenario: str | Network | None = None,
     *,
     net_file: str | Path | None = None,
     route_file: str | Path | list[str | Path] | None = None,
     sumocfg: str | Path | None = None,
+    tls_ids: str | list[str] | None = None,
     preset: str | None = None,
     **kwargs: Any,
 ) -> TrafficSignalEnv:
     """Build the per-intersection PettingZoo env of a catalogue scenario or of your own files.
 
-    :param scenario: a catalogue name (``sb3-maddpg scenarios`` lists them), or None with files
+    :param scenario: a catalogue name (``sb3-maddpg scenarios`` lists them) or a
+        :class:`~sb3_maddpg.envs.network.Network`; None with your files
     :param net_file: your network, instead of a scenario
-    :param route_file: your demand, with ``net_file``
+    :param route_file: your demand, with ``net_file``; with a scenario or ``sumocfg``, other demand
+        for it (the scenario's preset, window and detection range are kept)
     :param sumocfg: your .sumocfg, instead of net_file/route_file
+    :param tls_ids: only these traffic lights are agents; the others run their own programs (default: all)
     :param preset: ``"paper"`` (1 s decisions, 4 s yellow) or ``"resco"`` (10 s / 3 s); default: the
         scenario's own, or ``"paper"`` for your files
     :param kwargs: further TrafficSignalEnv arguments; they override the scenario and preset
     """
-    if scenario is not None:
-        if net_file is not None or route_file is not None or sumocfg is not None:
-            raise ValueError("give either a scenario name or your own net_file/route_file/sumocfg, not both")
-        base = get_scenario(scenario).env_kwargs(preset)
+    network = Network.of(scenario, net_file=net_file, route_file=route_file, sumocfg=sumocfg, tls_ids=tls_ids)
+    if network.scenario is not None:
+        base = get_scenario(network.scenario).env_kwargs(preset)
     else:
-        base = {"net_file": net_file, "route_file": route_file, "sumocfg": sumocfg, **preset_settings(preset or "paper")}
-    return TrafficSignalEnv(**{**base, **kwargs})
+        base = {**preset_settings(preset or "paper"), "name": network.label}
+    return TrafficSignalEnv(**{**base, **network.env_kwargs(), **kwargs})
 
 
-def make_env(scenario: str | None = None, **kwargs: Any) -> JointTrafficEnv:
+def make_env(scenario: str | Network | None = None, **kwargs: Any) -> JointTrafficEnv:
     """Build the centralized gymnasium env of a scenario (see :func:`make_parallel_env` for the arguments).
 
-    :param scenario: a catalogue name, or None with ``net_file``/``route_file`` or ``sumocfg``
-    :param kwargs: ``net_file``, ``route_file``, ``sumocfg``, ``preset`` and TrafficSignalEnv arguments
+    :param scenario: a catalogue name or a :class:`~sb3_maddpg.envs.network.Network`; None with
+        ``net_file``/``route_file`` or ``sumocfg``
+    :param kwargs: ``net_file``, ``route_file``, ``sumocfg``, ``tls_ids``, ``preset`` and TrafficSignalEnv arguments
     """
     return JointTrafficEnv(make_parallel_env(scenario, **kwargs))

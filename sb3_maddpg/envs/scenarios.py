@@ -182,10 +182,11 @@ def _time(value: str | None) -> float | None:
 
 
 @functools.cache
-def _departures(path: Path, mtime: float) -> tuple[tuple[str, str, float, float], ...]:
-    """(tag, id, first, last planned departure) of each vehicle, trip, flow or person of a route file."""
+def _read_demand(path: Path, mtime: float) -> tuple[tuple[tuple[str, str, float, float], ...], frozenset[str]]:
+    """(tag, id, first, last planned departure) of each vehicle, trip, flow or person of a route file,
+    and the edges its routes, trips and flows name."""
     root = _parse_xml(path, "route file")
-    spans = []
+    spans, edges = [], set()
     for el in root.iter():
         if el.tag in ("vehicle", "trip", "person", "personFlow", "container"):
             t = _time(el.get("depart"))
@@ -195,7 +196,15 @@ def _departures(path: Path, mtime: float) -> tuple[tuple[str, str, float, float]
             begin, end = _time(el.get("begin", "0")), _time(el.get("end"))
             if begin is not None:
                 spans.append((el.tag, el.get("id", ""), begin, end if end is not None else math.inf))
-    return tuple(spans)
+        if el.tag == "route":
+            edges.update(el.get("edges", "").split())
+        elif el.tag in ("vehicle", "trip", "flow"):
+            edges.update(e for e in (el.get("from"), el.get("to"), *el.get("via", "").split()) if e)
+    return tuple(spans), frozenset(edges)
+
+
+def _departures(path: Path, mtime: float) -> tuple[tuple[str, str, float, float], ...]:
+    return _read_demand(path, mtime)[0]
 
 
 def route_departures(route_files: Sequence[Path]) -> list[tuple[str, str, float, float]]:
@@ -237,12 +246,30 @@ def check_sumo_files(net_file: Path, route_files: Sequence[Path], begin: float, 
             f"network {net_file} has no traffic lights (no <tlLogic>): nothing to control; build it with "
             "netconvert --tls.guess or pick a network with signals"
         )
+    _check_demand_fits(root, net_file, route_files)
     if not any(first < end and last >= begin for _, _, first, last in route_departures(route_files)):
         files = ", ".join(str(p) for p in route_files)
         raise ScenarioError(
             f"no vehicle departs between begin={begin:g} and end={end:g} s in {files}: choose the time window of the "
             "demand (e.g. the Cologne networks run 25200-28800)"
         )
+
+
+def _check_demand_fits(net: ET.Element, net_file: Path, route_files: Sequence[Path]) -> None:
+    """Refuse a route file most of whose edges the network lacks: the demand of another network.
+
+    A few unknown edges are left to SUMO, which rejects those vehicles with its own message.
+    """
+    known = {e.get("id") for e in net.iter("edge") if e.get("function") != "internal"}
+    for path in route_files:
+        edges = _read_demand(path, path.stat().st_mtime if path.is_file() else 0.0)[1]
+        unknown = sorted(edges - known)
+        if unknown and 2 * len(unknown) >= len(edges):
+            shown = ", ".join(map(repr, unknown[:3])) + (", ..." if len(unknown) > 3 else "")
+            raise ScenarioError(
+                f"route file {path} names {len(unknown)} of its {len(edges)} edges that network {net_file} lacks "
+                f"({shown}): is it the demand of another network?"
+            )
 
 
 def read_sumocfg(path: Path) -> tuple[Path, tuple[Path, ...], float | None, float | None]:

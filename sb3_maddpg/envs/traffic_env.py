@@ -63,18 +63,20 @@ def _structure_args(args: list[str]) -> tuple[str, ...]:
 
 @functools.cache
 def _read_signals(
-    args: tuple[str, ...], backend: str, name: str, reach: float
+    args: tuple[str, ...], backend: str, name: str, reach: float, tls_ids: tuple[str, ...] | None = None
 ) -> tuple[tuple[SignalLayout, ...], tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...], dict[str, tuple[str, ...]]]:
-    """Every light's structure, which lights neighbour which and in which direction, and the lanes
-    read for each of theirs (read once with a short simulation)."""
+    """Every agent light's structure (all lights, or ``tls_ids``), which of them neighbour which and in
+    which direction, and the lanes read for each of theirs (read once with a short simulation)."""
     # A probe must not replace a running libsumo simulation of this process: use a subprocess then.
     sim = Simulation(list(args), backend="traci" if backend == "libsumo" and libsumo_in_use() else backend, name=name)
     api = sim.start()
     try:
-        tls_ids = sorted(api.trafficlight.getIDList())
-        if not tls_ids:
+        every = sorted(api.trafficlight.getIDList())
+        if not every:
             raise ScenarioError(f"{name} has no traffic lights: nothing to control")
-        layouts = tuple(SignalLayout.from_sumo(api, tls) for tls in tls_ids)
+        if tls_ids is not None:
+            _check_tls_ids(api, name, tls_ids, every)
+        layouts = tuple(SignalLayout.from_sumo(api, tls) for tls in (sorted(tls_ids) if tls_ids else every))
         neighbours = neighbour_lights(api, layouts)
         slots = neighbour_directions(api, layouts, neighbours)
         read = approach_lanes(api, layouts, reach)
@@ -83,6 +85,16 @@ def _read_signals(
         return layouts, neighbours, slots, read
     finally:
         sim.close()
+
+
+def _check_tls_ids(api: Any, name: str, tls_ids: Sequence[str], every: Sequence[str]) -> None:
+    """A ScenarioError for the first of ``tls_ids`` that is not a traffic light of the network, listing its lights."""
+    junctions = set(api.junction.getIDList())
+    for tls in tls_ids:
+        if tls not in every:
+            what = f"junction {tls!r} has no traffic light" if tls in junctions else f"{tls!r} is not a traffic light"
+            shown = ", ".join(every[:30]) + (f", ... ({len(every)} in all)" if len(every) > 30 else "")
+            raise ScenarioError(f"{name}: {what} of the network; its lights: {shown}")
 
 
 class TrafficSignalEnv(ParallelEnv):
@@ -101,7 +113,10 @@ class TrafficSignalEnv(ParallelEnv):
 
     :param net_file: the SUMO network (.net.xml)
     :param route_file: the demand: one route file or a list of them
-    :param sumocfg: a .sumocfg instead of net_file/route_file (its other settings are kept)
+    :param sumocfg: a .sumocfg instead of net_file (its other settings are kept); a route_file
+        given with it replaces the config's demand
+    :param tls_ids: the traffic lights that are agents (default: all); the others run their own
+        programs, and the metrics stay network-wide
     :param begin: start of the episode in simulation seconds (default: the config's, else 0)
     :param end: end of the episode (default: the config's, else begin + 3600)
     :param delta_time: seconds between decisions
@@ -156,6 +171,7 @@ class TrafficSignalEnv(ParallelEnv):
         route_file: str | Path | Sequence[str | Path] | None = None,
         *,
         sumocfg: str | Path | None = None,
+        tls_ids: Sequence[str] | None = None,
         begin: int | None = None,
         end: int | None = None,
         delta_time: int = 5,
@@ -211,7 +227,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.on_sim_error = on_sim_error
         self.sim_errors = 0  # simulations that failed mid-episode and were restarted, over the env's lifetime
         inputs = ["-c", str(sumocfg)] if sumocfg else ["-n", str(net)]
-        if routes and not sumocfg:
+        if routes and (route_file is not None or not sumocfg):  # on the command line, -r overrides the config's
             inputs += ["-r", ",".join(str(r) for r in routes)]
         self._base_args = [
             *inputs,
@@ -219,8 +235,14 @@ class TrafficSignalEnv(ParallelEnv):
             *("--time-to-teleport", str(time_to_teleport), "--no-step-log", "true", "--no-warnings", "true"),
             *map(str, sumo_args),
         ]
+        if tls_ids is not None and (isinstance(tls_ids, str) or not all(isinstance(t, str) for t in tls_ids)):
+            raise ScenarioError(f"tls_ids must be a list of traffic light ids, got {tls_ids!r}")
         self.signals, self.neighbours, self.neighbour_slots, read = _read_signals(
-            _structure_args(self._base_args), backend, self.name, self.detection_range
+            _structure_args(self._base_args),
+            backend,
+            self.name,
+            self.detection_range,
+            tuple(dict.fromkeys(tls_ids)) if tls_ids else None,
         )
         self.possible_agents = [s.tls_id for s in self.signals]
         self.agents: list[str] = []
@@ -269,14 +291,17 @@ class TrafficSignalEnv(ParallelEnv):
 
     @staticmethod
     def _resolve_inputs(net_file, route_file, sumocfg) -> tuple[Path, tuple[Path, ...], float | None, float | None]:
+        routes = None
+        if route_file is not None:
+            routes = tuple(Path(r) for r in ([route_file] if isinstance(route_file, (str, Path)) else list(route_file)))
         if sumocfg is not None:
-            if net_file is not None or route_file is not None:
-                raise ScenarioError("give either sumocfg or net_file/route_file, not both")
-            return read_sumocfg(Path(sumocfg))
-        if net_file is None or route_file is None:
+            if net_file is not None:
+                raise ScenarioError("give either sumocfg or net_file, not both (route_file beside it replaces its demand)")
+            net, cfg_routes, begin, end = read_sumocfg(Path(sumocfg))
+            return net, routes or cfg_routes, begin, end
+        if net_file is None or not routes:
             raise ScenarioError("a traffic env needs net_file and route_file (or sumocfg, or a scenario name)")
-        routes = [route_file] if isinstance(route_file, (str, Path)) else list(route_file)
-        return Path(net_file), tuple(Path(r) for r in routes), None, None
+        return Path(net_file), routes, None, None
 
     # -- PettingZoo API -------------------------------------------------------------------------
 

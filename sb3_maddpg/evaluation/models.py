@@ -8,8 +8,10 @@ import zlib
 from pathlib import Path
 from typing import Any
 
+from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import trained_settings
-from sb3_maddpg.training import algo_spec, load_run_config
+from sb3_maddpg.runs import load_run_config, run_network
+from sb3_maddpg.training import algo_spec
 
 
 def model_env_kwargs(path: str | Path, scenario: str | None = None, preset: str | None = None) -> dict[str, Any]:
@@ -24,6 +26,17 @@ def model_env_kwargs(path: str | Path, scenario: str | None = None, preset: str 
         return {}
     env_kwargs = run["hyperparams"].get("env_kwargs", {})
     return trained_settings(env_kwargs, run.get("scenario_settings"), run.get("scenario"), scenario, preset)
+
+
+def model_network(path: str | Path, route_file: Any = None, tls_ids: Any = None) -> Network | None:
+    """The network a model's run trained on (its files checked), or None without a run record.
+
+    :param path: the model's .zip
+    :param route_file: other demand to play on purpose (None: the run's)
+    :param tls_ids: other agent lights (None: the run's)
+    """
+    run = load_run_config(path)
+    return None if run is None else run_network(run, Path(path).with_name("config.yml"), route_file, tls_ids)
 
 
 def load_model(path: str | Path, env: Any) -> Any:

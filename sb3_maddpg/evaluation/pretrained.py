@@ -111,7 +111,7 @@ def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path |
     """
     from sb3_maddpg.maddpg import MADDPG
     from sb3_maddpg.maddpg.actors import MADDPGActors
-    from sb3_maddpg.training import load_run_config, versions
+    from sb3_maddpg.runs import load_run_config, versions
 
     folder = Path(dest or pretrained_dir()) / scenario
     folder.mkdir(parents=True, exist_ok=True)

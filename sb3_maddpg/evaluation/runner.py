@@ -9,7 +9,9 @@ from typing import Any, Protocol
 import numpy as np
 
 from sb3_maddpg.controllers import CONTROLLERS, RandomController
+from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.envs.joint_env import make_env
+from sb3_maddpg.envs.network import NETWORK_KEYS, Network
 from sb3_maddpg.envs.scenarios import planned_vehicles
 from sb3_maddpg.evaluation.metrics import episode_metrics, read_teleports, read_tripinfo
 from sb3_maddpg.evaluation.pretrained import is_pretrained, load_pretrained, pretrained_env_kwargs
@@ -61,30 +63,54 @@ def _not_entered(traffic: Any, trips: dict[str, np.ndarray], pending: dict[str, 
     return np.array([*pending.values(), *late], dtype=np.float64)
 
 
+def _network(controller: str | Predictor, scenario: str | Network | None, files: dict[str, Any]) -> Network:
+    """The network to play: the one named, else the one a trained model's run recorded (with ``files``'
+    other demand or lights, if given)."""
+    if scenario is not None or files.get("net_file") or files.get("sumocfg"):
+        return Network.of(scenario, **files)
+    if isinstance(controller, str) and not is_pretrained(controller) and controller not in CONTROLLERS:
+        from sb3_maddpg.evaluation.models import model_network
+
+        if not Path(controller).is_file():
+            raise FileNotFoundError(f"controller {controller!r} is neither a rule-based controller nor an existing model file")
+        network = model_network(controller, files.get("route_file"), files.get("tls_ids"))
+        if network is not None:
+            return network
+    raise ScenarioError(
+        "give --scenario NAME, or --net-file F --route-file F (or --sumocfg F) for your own network"
+        + (" (--route-file alone replaces the demand of a trained run's network)" if files.get("route_file") else "")
+    )
+
+
 def evaluate(
     controller: str | Predictor,
-    scenario: str | None = None,
+    scenario: str | Network | None = None,
     *,
     seed: int = 0,
     env_kwargs: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Play one episode and return its metrics (see :mod:`sb3_maddpg.evaluation.metrics`).
 
+    A model saved by ``sb3-maddpg train`` plays, by default, the network its run recorded (its files
+    checked against their SHA-256), and the env settings it trained under.
+
     :param controller: ``"fixed"``, ``"max-pressure"``, ``"random"``, a saved model's path,
         ``"pretrained:maddpg"`` (the policy shipped for the scenario, see
         :mod:`sb3_maddpg.evaluation.pretrained`), or any object with SB3's ``predict`` (its
         ``signal_control`` attribute, if any, is honoured)
-    :param scenario: a catalogue scenario, or None with ``net_file``/``route_file`` in env_kwargs
+    :param scenario: a catalogue scenario or a :class:`~sb3_maddpg.envs.network.Network`; None with
+        ``net_file``/``route_file`` or ``sumocfg`` in env_kwargs, or for a trained model's own network
     :param seed: the episode's seed (SUMO's seed, and the random controller's)
-    :param env_kwargs: further arguments of :func:`sb3_maddpg.make_env` (preset, begin, end, ...)
+    :param env_kwargs: further arguments of :func:`sb3_maddpg.make_env` (preset, begin, end, route_file, tls_ids, ...)
     """
     kwargs = dict(env_kwargs or {})
+    network = _network(controller, scenario, {k: kwargs.pop(k) for k in NETWORK_KEYS if k in kwargs})
     if is_pretrained(controller):
-        kwargs = {**pretrained_env_kwargs(controller, scenario, kwargs.get("preset")), **kwargs}  # as trained
+        kwargs = {**pretrained_env_kwargs(controller, network.scenario, kwargs.get("preset")), **kwargs}  # as trained
     elif isinstance(controller, str) and controller not in CONTROLLERS:
         from sb3_maddpg.evaluation.models import model_env_kwargs
 
-        kwargs = {**model_env_kwargs(controller, scenario, kwargs.get("preset")), **kwargs}  # as trained
+        kwargs = {**model_env_kwargs(controller, network.scenario, kwargs.get("preset")), **kwargs}  # as trained
     with tempfile.TemporaryDirectory(prefix="sb3_maddpg_eval_") as tmp:
         tripinfo, stats = Path(tmp) / "tripinfo.xml", Path(tmp) / "statistics.xml"
         outputs = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]
@@ -92,9 +118,9 @@ def evaluate(
         kwargs["sumo_args"] = [*kwargs.get("sumo_args", ()), *outputs]
         kwargs.setdefault("signal_control", _signal_control(controller))
         kwargs["on_sim_error"] = "raise"  # a restarted episode would be scored as if it were whole
-        env = make_env(scenario, record_queues=True, **kwargs)
+        env = make_env(network, record_queues=True, **kwargs)
         try:
-            policy = _build_controller(controller, env, seed, scenario)
+            policy = _build_controller(controller, env, seed, network.scenario)
             obs, _ = env.reset(seed=seed)
             done = False
             while not done:
@@ -110,4 +136,4 @@ def evaluate(
         not_entered = _not_entered(traffic, trips, pending)
         metrics = episode_metrics(trips, not_entered, queue, read_teleports(stats), traffic.begin, traffic.end)
     label = controller if isinstance(controller, str) else type(controller).__name__
-    return {"scenario": scenario or traffic.name, "controller": label, "seed": seed, **metrics}
+    return {"scenario": network.label, "controller": label, "seed": seed, **metrics}

@@ -33,6 +33,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from sb3_maddpg.common.utils import copy_atomic, write_atomic, write_json_atomic
 from sb3_maddpg.config import ConfigError
+from sb3_maddpg.divergence import check_finite
 
 if TYPE_CHECKING:
     from sb3_maddpg.training import LearningCurveCallback
@@ -284,6 +285,8 @@ def latest_checkpoint(root: Path) -> Checkpoint | None:
         if found != expected:
             if expected is None:
                 detail = "not in its manifest"
+            elif not isinstance(expected, dict) or "size" not in expected:
+                detail = f"its manifest entry {expected!r} is damaged"
             elif found["size"] != expected["size"]:
                 detail = f"{found['size']} bytes, its manifest says {expected['size']}"
             else:
@@ -292,6 +295,12 @@ def latest_checkpoint(root: Path) -> Checkpoint | None:
                 f"checkpoint file {path} is truncated or corrupt ({detail}): "
                 f"restore it, or remove {folder} and train again without --resume"
             )
+    rows = max((folder / "learning_curve.csv").read_text().count("\n") - 1, 0)
+    if episodes != rows:
+        raise CheckpointError(
+            f"checkpoint manifest {manifest_path} says {episodes} episodes, but its learning curve holds {rows}: "
+            f"remove {folder} and resume from an earlier checkpoint, or train again"
+        )
     return Checkpoint(folder, step, episodes, _load(folder / "state.pkl", load_from_pkl), extras)
 
 
@@ -325,6 +334,7 @@ class CheckpointCallback(BaseCallback):
     def _on_rollout_start(self) -> None:
         decisions = self._decisions()
         if decisions >= self._next:
+            check_finite(self.model, f"the last good checkpoint is kept in {self.root}")
             curve_state = {"episodes": self.curve.episodes, "elapsed": self.curve.elapsed}
             save_checkpoint(self.root, self.model, decisions, self.curve.path, curve_state, self.extras)
             self._next = (decisions // self.every + 1) * self.every

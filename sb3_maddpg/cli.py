@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import signal
 import sys
+import threading
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -57,7 +60,8 @@ def add_network_args(parser: argparse.ArgumentParser) -> None:
     where.add_argument(
         "--route-file",
         metavar="F[,F...]",
-        help="your demand (.rou.xml); with --scenario, --sumocfg or a trained run's model: other demand for that network",
+        help="your demand (.rou.xml); with --scenario or --sumocfg (or, for evaluate, a trained run's model): "
+        "other demand for that network",
     )
     where.add_argument("--sumocfg", help="your .sumocfg instead of --net-file/--route-file (e.g. from import-osm)")
     where.add_argument(
@@ -81,11 +85,27 @@ def network_args(args: argparse.Namespace) -> tuple[Network | None, dict[str, An
     return Network.of(args.scenario, net_file=args.net_file, sumocfg=args.sumocfg, **files), {}, settings
 
 
+def check_output_file(path: str, option: str) -> None:
+    """Refuse an output path that cannot be written, before the work that fills it.
+
+    :param path: the file to write
+    :param option: its option, for the message
+    """
+    target = Path(path)
+    if target.is_dir():
+        raise ScenarioError(f"{option} {path} is a folder: give a file name, e.g. {target / 'result.json'}")
+    parent = next(p for p in [target.parent, *target.parent.parents] if p.exists())  # the first that exists
+    if not parent.is_dir():
+        raise ScenarioError(f"{option} {path} cannot be written: {parent} is a file, not a folder")
+    if not os.access(parent, os.W_OK):
+        raise ScenarioError(f"{option} {path} cannot be written: {parent} is not writable")
+
+
 def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
     from sb3_maddpg.evaluation import evaluate
 
-    if args.json and Path(args.json).is_dir():
-        raise ScenarioError(f"--json {args.json} is a folder: give a file name, e.g. {Path(args.json) / 'result.json'}")
+    if args.json:
+        check_output_file(args.json, "--json")
     network, files, settings = network_args(args)
     if args.backend is not None:
         settings["backend"] = args.backend
@@ -106,6 +126,8 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
     from sb3_maddpg.training import resumable_run, train
 
     network, files, settings = network_args(args)
+    if args.algo is not None and not args.algo.strip():
+        raise ValueError("--algo is empty: give maddpg, dqn, idqn or ddpg (or leave it out for maddpg)")
     if args.resume:
         if args.out and Path(args.out).resolve() != Path(args.resume).resolve():
             raise ValueError(f"--resume {args.resume} is the run's folder: leave out --out {args.out}")
@@ -135,14 +157,15 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
             seed=seed,
             checkpoint_every=args.checkpoint_every,
             resume=bool(args.resume),
+            overwrite=args.overwrite,
             progress_bar=not args.no_progress,
             verbose=args.verbose,
         )
     except KeyboardInterrupt:
-        if any((Path(out) / "checkpoint").glob("step-*/manifest.json")):
-            console.print(f"continue from the last checkpoint: sb3-maddpg train --resume {out}")
+        if any(Path(out).glob("checkpoint/step-*/manifest.json")) or any(Path(out).glob(".*/checkpoint/*/manifest.json")):
+            console.print(f"continue from the last checkpoint: sb3-maddpg train --resume {out}", soft_wrap=True)
         raise
-    console.print(f"saved {model} (config.yml, learning_curve.csv and tensorboard/ beside it)")
+    console.print(f"saved {model} (config.yml, learning_curve.csv and tensorboard/ beside it)", soft_wrap=True)
     console.print(f"evaluate it (on the network it trained on): sb3-maddpg evaluate --controller {model}", soft_wrap=True)
 
 
@@ -164,7 +187,7 @@ def cmd_compare(args: argparse.Namespace, console: Console) -> None:
             progress=not args.no_progress,
         )
     except KeyboardInterrupt:
-        console.print(f"run the same command again to resume: what finished is kept in {args.out}")
+        console.print(f"run the same command again to resume: what finished is kept in {args.out}", soft_wrap=True)
         raise
     settings = result["settings"]
     table = Table(title=f"{settings['scenario']}: mean ± std over seeds {', '.join(map(str, settings['seeds']))}")
@@ -188,6 +211,14 @@ def cmd_import_osm(args: argparse.Namespace, console: Console) -> None:
     console.print(f"wrote {built['routes']} ({built['vehicles']} vehicles, seed {args.seed})", soft_wrap=True)
     console.print(f"wrote {built['config']}", soft_wrap=True)
     console.print(f"train on it: sb3-maddpg train --sumocfg {built['config']} --out runs/my-map", soft_wrap=True)
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM: handled as Ctrl-C is (temporary files removed, the resume hint printed), exit status 143."""
+
+
+def _terminate(signum: int, frame: Any) -> None:
+    raise Terminated
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -236,6 +267,11 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="OUT",
         help="continue the interrupted run in OUT from its last checkpoint, with the settings of OUT/config.yml",
     )
+    tr.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace a finished run in --out (it stays as it is until the new run has saved its model)",
+    )
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (0, 1, 2)")
     tr.set_defaults(func=cmd_train)
@@ -245,10 +281,15 @@ def build_parser() -> argparse.ArgumentParser:
     cp.add_argument(
         "--algos",
         default=None,
-        help="comma-separated: fixed, max-pressure, random and learners (default: fixed, max-pressure, every learner)",
+        help="comma-separated: fixed, max-pressure, random and learners (default: fixed, max-pressure, every learner; "
+        "resumed: the comparison's)",
     )
-    cp.add_argument("--timesteps", type=int, help="every learner's budget (default: configs/maddpg.yml's n_timesteps)")
-    cp.add_argument("--seeds", default="0,1,2", help="training and evaluation seeds (default 0,1,2)")
+    cp.add_argument(
+        "--timesteps",
+        type=int,
+        help="every learner's budget (default: configs/maddpg.yml's n_timesteps; resumed: the comparison's)",
+    )
+    cp.add_argument("--seeds", help="training and evaluation seeds (default 0,1,2; resumed: the comparison's)")
     cp.add_argument(
         "--out", required=True, help="the comparison's folder; an existing one is resumed (no network options needed)"
     )
@@ -279,14 +320,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     args = build_parser().parse_args(argv)
     console = Console()
+    on_main_thread = threading.current_thread() is threading.main_thread()  # where signal handlers may be set
+    previous = signal.signal(signal.SIGTERM, _terminate) if on_main_thread else None  # a kill cleans up as Ctrl-C
     try:
         args.func(args, console)
     except (ScenarioError, SimulationError, ValueError, OSError) as exc:
         print(f"sb3-maddpg: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except FloatingPointError as exc:  # a diverged training: the input was in range, the run went wrong
+        print(f"sb3-maddpg: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt as exc:
         print("sb3-maddpg: interrupted", file=sys.stderr)
-        return 130
+        return 143 if isinstance(exc, Terminated) else 130
+    finally:
+        if on_main_thread:
+            signal.signal(signal.SIGTERM, previous)
     return 0
 
 

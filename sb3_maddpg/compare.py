@@ -1,4 +1,4 @@
-"""Compare controllers on one scenario: the paper's table and Fig. 6(a)-(d).
+"""Compare controllers on one network: the paper's table and Fig. 6(a)-(d).
 
 ``compare(network, controllers, out_dir)`` trains every learner of ``training.ALGOS`` it is given
 with the same budget, evaluates every controller (learners and the rule-based ``fixed``,
@@ -63,6 +63,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from sb3_maddpg import config as cfg
 from sb3_maddpg import plotting, training
 from sb3_maddpg.common.utils import write_json_atomic, write_text_atomic
+from sb3_maddpg.divergence import non_finite_parameters
 from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.envs.joint_env import make_parallel_env
 from sb3_maddpg.envs.network import Network
@@ -82,7 +83,7 @@ METRICS = (
 )
 CSV_FIELDS = ("controller", "n_seeds", *(f"{p}_{s}" for _, p, _, _ in METRICS for s in ("mean", "std")), "status")
 # compare.json entries that must match for a folder's results to be reused.
-SETTINGS_KEYS = ("scenario", "timesteps", "env_kwargs")
+SETTINGS_KEYS = ("timesteps", "env_kwargs")
 COMPARE_JSON = "compare.json"
 
 
@@ -151,7 +152,7 @@ def parse_seeds(value: str | Sequence[int]) -> list[int]:
         seeds = [int(str(p).strip()) for p in parts if str(p).strip()]
     except ValueError:
         raise cfg.ConfigError(f"--seeds must be comma-separated integers, e.g. 0,1,2; got {value!r}") from None
-    if not seeds or min(seeds) < 0:
+    if not seeds or min(seeds) < 0 or max(seeds) > cfg.MAX_SEED:
         raise cfg.ConfigError(f"--seeds must be one or more integers >= 0, got {value!r}")
     return list(dict.fromkeys(seeds))
 
@@ -186,10 +187,10 @@ def resolve_settings(
     scenario = network.scenario
     reference = learner_config("maddpg", scenario)
     overrides = dict(env_kwargs or {})
+    cfg.check_env_settings(overrides, "env settings")
     env_kwargs = {**reference["env_kwargs"], **overrides}
     budget = int(timesteps if timesteps is not None else reference.get("n_timesteps", 10_000))
-    if budget < 1:
-        raise cfg.ConfigError(f"--timesteps must be >= 1, got {budget}")
+    budget = cfg.check_timesteps(budget)
     for algo in (c for c in controllers if c in training.ALGOS):
         own = {**learner_config(algo, scenario)["env_kwargs"], **overrides}
         if own != env_kwargs:
@@ -212,11 +213,6 @@ def resolve_settings(
     }
 
 
-def _file_digests(record: Mapping[str, Any] | None) -> list[tuple[str, str]]:
-    """(role, SHA-256) of each file of a network record: what makes two networks the same."""
-    return [(f.get("role"), f.get("sha256")) for f in (record or {}).get("files", [])]
-
-
 def read_settings(out_dir: str | Path) -> dict[str, Any] | None:
     """The compare.json of a comparison folder, or None if it has none.
 
@@ -225,14 +221,7 @@ def read_settings(out_dir: str | Path) -> dict[str, Any] | None:
     path = Path(out_dir) / COMPARE_JSON
     if not path.is_file():
         return None
-    try:
-        settings = json.loads(path.read_text())
-    except (OSError, ValueError) as exc:
-        problem = " ".join(str(exc).split())
-        raise cfg.ConfigError(f"{path} cannot be read ({problem}): restore it, or use another --out") from None
-    if not isinstance(settings, dict):
-        raise cfg.ConfigError(f"{path} is not the settings of a comparison: restore it, or use another --out")
-    return settings
+    return _read_mapping(path, "the settings of a comparison", "restore it, or use another --out")
 
 
 def folder_network(out_dir: str | Path) -> Network:
@@ -255,9 +244,14 @@ def _check_resumable(layout: Layout, settings: Mapping[str, Any]) -> None:
     previous = read_settings(layout.root)
     if previous is None:
         return
-    changed = [f"{k}: {previous.get(k)!r} there, {settings[k]!r} now" for k in SETTINGS_KEYS if previous.get(k) != settings[k]]
-    if "network" in previous and _file_digests(previous["network"]) != _file_digests(settings["network"]):
-        changed.append("the network's or demand's files differ (SHA-256)")
+    # The network by its files' SHA-256 and its lights (its name may differ: other folder, other id order),
+    # or by name for folders from before networks were recorded.
+    keys = SETTINGS_KEYS if "network" in previous else ("scenario", *SETTINGS_KEYS)
+    changed = [f"{k}: {previous.get(k)!r} there, {settings[k]!r} now" for k in keys if previous.get(k) != settings[k]]
+    if "network" in previous and Network.digests(previous["network"]) != Network.digests(settings["network"]):
+        changed.append(
+            f"the network: {previous['network'].get('name')!r} there (other files or lights), {settings['scenario']!r} now"
+        )
     if changed:
         raise cfg.ConfigError(
             f"{layout.root} holds a comparison with other settings ({'; '.join(changed)}): use another --out or those settings"
@@ -282,10 +276,11 @@ def _check_trained_settings(layout: Layout, settings: Mapping[str, Any]) -> None
             if run is None or not layout.model(algo, seed).is_file():
                 continue
             recorded = run.get("network")
-            if recorded is not None and _file_digests(recorded) != _file_digests(settings["network"]):
+            if recorded is not None and Network.digests(recorded) != Network.digests(settings["network"]):
+                name = recorded.get("name") if isinstance(recorded, dict) else "a damaged record"
                 raise cfg.ConfigError(
-                    f"{layout.run_dir(algo, seed)} was trained on another network or demand ({recorded.get('name')!r}, "
-                    f"not {settings['scenario']!r}): move that run away (compare retrains it) or use another --out"
+                    f"{layout.run_dir(algo, seed)} was trained on another network, demand or lights ({name!r}, not "
+                    f"{settings['scenario']!r}): move that run away (compare retrains it) or use another --out"
                 )
             own = run["hyperparams"].get("env_kwargs", {})
             trained = {**(run.get("scenario_settings") or now), **own}  # runs before the record: its env_kwargs only
@@ -308,10 +303,7 @@ def _is_nan_error(exc: BaseException) -> bool:
 
 
 def _has_finite_weights(model_path: Path, algo: str) -> bool:
-    import torch as th
-
-    model = training.algo_spec(algo).load_class().load(model_path, device="cpu")
-    return all(bool(th.isfinite(p).all()) for p in model.policy.parameters())
+    return not non_finite_parameters(training.algo_spec(algo).load_class().load(model_path, device="cpu"))
 
 
 def train_learner(
@@ -375,7 +367,7 @@ def evaluate_controller(
     # A model retrained after its evaluation (e.g. its folder was replaced), or another model file of
     # the run (load_best switched), makes that evaluation stale.
     if path.is_file() and (model is None or path.stat().st_mtime >= model.stat().st_mtime):
-        done = json.loads(path.read_text())
+        done = _read_mapping(path, "an evaluation's result", "delete it, and compare evaluates it again")
         if model is None or Path(done.get("model") or "").name == model.name:
             return done
     target = str(model) if model is not None else controller
@@ -383,6 +375,17 @@ def evaluate_controller(
     result = {**result, "controller": controller, "model": str(model) if model is not None else None}
     write_json_atomic(path, result)
     return json.loads(path.read_text())  # what a resumed run reads: NaN as null
+
+
+def _read_mapping(path: Path, what: str, remedy: str) -> dict[str, Any]:
+    """A JSON object of the comparison's folder; a ConfigError naming the file, and the remedy, if it is damaged."""
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise cfg.ConfigError(f"{path} is damaged ({' '.join(str(exc).split())}): {remedy}") from None
+    if not isinstance(data, dict):
+        raise cfg.ConfigError(f"{path} is not {what}: {remedy}")
+    return data
 
 
 def _finite(value: Any) -> float:
@@ -540,7 +543,7 @@ def compare(
     out_dir: str | Path,
     *,
     env_kwargs: Mapping[str, Any] | None = None,
-    seeds: str | Sequence[int] = (0, 1, 2),
+    seeds: str | Sequence[int] | None = None,
     timesteps: int | None = None,
     load_best: bool = False,
     progress: bool = True,
@@ -551,22 +554,25 @@ def compare(
     Returns the settings, the table's rows and the written files.
 
     :param network: a catalogue scenario's name or a :class:`~sb3_maddpg.envs.network.Network`; None
-        resumes the comparison in ``out_dir`` on its recorded network (and env settings)
+        resumes the comparison in ``out_dir`` on its recorded network, with its recorded env settings,
+        controllers, seeds and budget wherever they are not given
     :param controllers: rule-based controllers and learners (``"fixed,max-pressure,maddpg"`` or a list;
         None: :func:`default_controllers`)
     :param out_dir: the comparison's folder (created, or resumed)
     :param env_kwargs: env settings over the MADDPG configuration's (``begin``, ``end``, ``preset``, ...)
-    :param seeds: training and evaluation seeds
+    :param seeds: training and evaluation seeds (default: 0, 1, 2)
     :param timesteps: every learner's training budget (default: MADDPG's ``n_timesteps`` for the scenario)
     :param load_best: evaluate the ``best_model.zip`` of learners that validate (see the module docstring)
     :param progress: show the overall progress bar and SB3's per training
     :param console: where the progress bar is drawn (default: rich's)
     """
-    names, seed_list = parse_controllers(controllers), parse_seeds(seeds)
-    if network is None:
-        network = folder_network(out_dir)
-        if env_kwargs is None:
-            env_kwargs = (read_settings(out_dir) or {}).get("env_overrides")
+    if network is None:  # resume: what is not given is the comparison's
+        network, previous = folder_network(out_dir), read_settings(out_dir) or {}
+        env_kwargs = previous.get("env_overrides") if env_kwargs is None else env_kwargs
+        controllers = previous.get("controllers") if controllers is None else controllers
+        seeds = previous.get("seeds") if seeds is None else seeds
+        timesteps = previous.get("timesteps") if timesteps is None else timesteps
+    names, seed_list = parse_controllers(controllers), parse_seeds((0, 1, 2) if seeds is None else seeds)
     network = Network.of(network)
     settings = {**resolve_settings(network, names, seed_list, timesteps, env_kwargs), "load_best": load_best}
     make_parallel_env(network, **settings["env_kwargs"]).close()  # bad files or lights fail before anything is written

@@ -14,7 +14,8 @@ from __future__ import annotations
 import copy
 import difflib
 import inspect
-from collections.abc import Iterable, Mapping
+import math
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +40,32 @@ class ConfigError(ValueError):
     """A hyperparameter file or entry that cannot be used."""
 
 
+MAX_TIMESTEPS = 10**12  # far beyond any run; past it SB3's schedules lose their precision
+MAX_SEED = 2**31 - 1  # SUMO's --seed is a 32-bit signed int
+
+
+def check_seed(seed: Any, what: str = "--seed") -> int:
+    """A seed as a whole number in [0, MAX_SEED]; a ConfigError otherwise.
+
+    :param seed: the seed
+    :param what: its name, for the message
+    """
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed <= MAX_SEED:
+        raise ConfigError(f"{what} must be a whole number from 0 to {MAX_SEED}, got {seed!r}")
+    return seed
+
+
+def check_timesteps(value: Any, what: str = "--timesteps") -> int:
+    """A training budget as a whole number in [1, MAX_TIMESTEPS]; a ConfigError otherwise.
+
+    :param value: the budget (network decisions)
+    :param what: its name, for the message
+    """
+    if _whole(value) is None or not 1 <= _whole(value) <= MAX_TIMESTEPS:
+        raise ConfigError(f"{what} must be a whole number of network decisions from 1 to {MAX_TIMESTEPS:.0e}, got {value!r}")
+    return _whole(value)
+
+
 def allowed_keys(algo_class: type) -> set[str]:
     """Keys an entry for this algorithm may hold.
 
@@ -57,7 +84,11 @@ def load_file(path: str | Path) -> dict[str, Any]:
     if not path.is_file():
         raise ConfigError(f"hyperparameter file {path} does not exist")
     try:
-        data = yaml.safe_load(path.read_text()) or {}
+        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except UnicodeDecodeError:
+        raise ConfigError(
+            f"hyperparameter file {path} is not a text (YAML) file: give the .yml of the hyperparameters"
+        ) from None
     except yaml.YAMLError as exc:
         raise ConfigError(f"hyperparameter file {path} is not valid YAML: {' '.join(str(exc).split())}") from None
     if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
@@ -132,9 +163,147 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
             merged[key] = int(merged[key])
     if "policy_kwargs" in merged:
         merged["policy_kwargs"] = _policy_kwargs(merged["policy_kwargs"], f"{source} [{scenario}]")
-    if "n_envs" in merged and merged["n_envs"] < 1:
-        raise ConfigError(f"{source} [{scenario}]: n_envs must be >= 1, got {merged['n_envs']}")
+    check_values(merged, algo_class, f"{source} [{scenario}]")
+    for key in WHOLE_KEYS:  # rl-zoo writes counts as floats too (`buffer_size: !!float 1e6`)
+        if key in merged and isinstance(merged[key], float):
+            merged[key] = int(merged[key])
     return merged
+
+
+def _number(value: Any) -> float | None:
+    """A real number's value (bool is none), else None."""
+    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+
+
+def _whole(value: Any) -> int | None:
+    """A whole number's value (rl-zoo writes counts as floats too: ``1e6``), else None."""
+    number = _number(value)
+    return int(number) if number is not None and math.isfinite(number) and number.is_integer() else None
+
+
+def _in_range(low: float, high: float, low_open: bool = False) -> Callable[[Any], str | None]:
+    def check(value: Any) -> str | None:
+        x = _number(value)
+        ok = x is not None and (low < x if low_open else low <= x) and x <= high
+        return None if ok else f"a number in {'(' if low_open else '['}{low:g}, {high:g}]"
+
+    return check
+
+
+def _positive(value: Any) -> str | None:
+    x = _number(value)
+    return None if x is not None and math.isfinite(x) and x > 0 else "a finite number > 0"
+
+
+def _count(minimum: int, maximum: float = math.inf) -> Callable[[Any], str | None]:
+    def check(value: Any) -> str | None:
+        x = _whole(value)
+        ok = x is not None and minimum <= x <= maximum
+        return None if ok else f"a whole number >= {minimum}" + (f" and <= {maximum:.0e}" if maximum < math.inf else "")
+
+    return check
+
+
+def _learning_rate(value: Any) -> str | None:
+    if isinstance(value, str):
+        number = value.removeprefix("lin_")
+        try:
+            ok = value.startswith("lin_") and math.isfinite(float(number)) and float(number) > 0
+        except ValueError:
+            ok = False
+        return None if ok else "a number > 0 or lin_<number > 0> (a linear decay to 0)"
+    return _positive(value)
+
+
+def _train_freq(value: Any) -> str | None:
+    if isinstance(value, (list, tuple)) and len(value) == 2 and value[1] in ("step", "episode"):
+        value = value[0]
+    return _count(1)(value) and "a whole number >= 1, or [N, 'step' | 'episode']"
+
+
+def _gradient_steps(value: Any) -> str | None:
+    return None if _whole(value) == -1 else _count(1)(value) and "a whole number >= 1, or -1 (as many as decisions)"
+
+
+WHOLE_KEYS = ("batch_size", "buffer_size", "learning_starts", "gradient_steps")
+POLICY_SET_BY_ALGORITHM = {"self", "observation_space", "action_space", "lr_schedule", "agent_layout"}
+# What each hyperparameter may be: a check returning None, or what the value must be.
+VALUE_CHECKS: dict[str, Callable[[Any], str | None]] = {
+    "gamma": _in_range(0.0, 1.0, low_open=True),
+    "tau": _in_range(0.0, 1.0, low_open=True),
+    "learning_rate": _learning_rate,
+    "actor_learning_rate": _learning_rate,
+    "critic_learning_rate": _learning_rate,
+    "batch_size": _count(1),
+    "buffer_size": _count(1),
+    "learning_starts": _count(0),
+    "train_freq": _train_freq,
+    "gradient_steps": _gradient_steps,
+    "max_grad_norm": _positive,
+    "noise_std": _in_range(0.0, math.inf),
+    "reward_scale": _positive,
+    "exploration_fraction": _in_range(0.0, 1.0),
+    "exploration_initial_eps": _in_range(0.0, 1.0),
+    "exploration_final_eps": _in_range(0.0, 1.0),
+    "n_timesteps": _count(1, MAX_TIMESTEPS),
+    "n_envs": _count(1),
+}
+
+
+def _net_arch(value: Any) -> bool:
+    layers = list(value.values()) if isinstance(value, dict) else [value]
+    return all(isinstance(sizes, list) and all(_whole(n) is not None and _whole(n) >= 1 for n in sizes) for sizes in layers)
+
+
+def check_values(hyperparams: Mapping[str, Any], algo_class: type, where: str) -> None:
+    """Raise a ConfigError naming the first hyperparameter out of its range (:data:`VALUE_CHECKS`), an
+    unknown ``policy_kwargs`` or ``env_kwargs`` key, a layer size that is not a whole number >= 1, or a
+    batch larger than the buffer.
+
+    :param hyperparams: resolved hyperparameters (:func:`resolve`)
+    :param algo_class: the algorithm they are for
+    :param where: the file and key, for messages
+    """
+    for key, check in VALUE_CHECKS.items():
+        problem = check(hyperparams[key]) if key in hyperparams else None
+        if problem:
+            raise ConfigError(f"{where}: {key} must be {problem}, got {hyperparams[key]!r}")
+    batch, buffer = _whole(hyperparams.get("batch_size")), _whole(hyperparams.get("buffer_size"))
+    if batch is not None and buffer is not None and batch > buffer:
+        raise ConfigError(f"{where}: batch_size {batch} is larger than buffer_size {buffer}: a batch is drawn from the buffer")
+    policy_kwargs = hyperparams.get("policy_kwargs", {})
+    policy = getattr(algo_class, "policy_aliases", {}).get(hyperparams.get("policy", "MlpPolicy"))
+    if policy is not None:
+        # The policy's own arguments; the algorithm passes the spaces, the schedule and MADDPG's agent layout.
+        valid = set(inspect.signature(policy.__init__).parameters) - POLICY_SET_BY_ALGORITHM
+        unknown = [key for key in policy_kwargs if key not in valid]
+        if unknown:
+            hint = did_you_mean(unknown[0], valid)
+            raise ConfigError(f"{where}: unknown policy_kwargs key {unknown[0]!r} for {policy.__name__}{hint}")
+    if "net_arch" in policy_kwargs and not _net_arch(policy_kwargs["net_arch"]):
+        raise ConfigError(f"{where}: policy_kwargs net_arch must list layer sizes >= 1, got {policy_kwargs['net_arch']!r}")
+    check_env_settings(hyperparams.get("env_kwargs", {}), where)
+
+
+def check_env_settings(env_kwargs: Mapping[str, Any], where: str) -> None:
+    """Raise a ConfigError for an env setting that the env does not take, or that names the network
+    (a run records its network apart from its settings: ``--net-file``/``--route-file``/``--sumocfg``/``--tls``).
+
+    :param env_kwargs: env settings (a config entry's ``env_kwargs``, or the command line's)
+    :param where: the file and key, for messages
+    """
+    from sb3_maddpg.envs.network import NETWORK_KEYS
+    from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
+
+    env_keys = (set(inspect.signature(TrafficSignalEnv.__init__).parameters) - {"self", *NETWORK_KEYS}) | {"preset"}
+    for key in env_kwargs:
+        if key in NETWORK_KEYS:
+            raise ConfigError(
+                f"{where}: env_kwargs {key!r} names the network: give it as the network instead "
+                "(--net-file, --route-file, --sumocfg, --tls; Network(...) in Python), so that the run records it"
+            )
+        if key not in env_keys:
+            raise ConfigError(f"{where}: unknown env_kwargs key {key!r}{did_you_mean(key, env_keys)}")
 
 
 def check_key(data: Mapping[str, Any], key: str, source: str) -> None:
@@ -155,6 +324,8 @@ def constructor_kwargs(hyperparams: Mapping[str, Any]) -> dict[str, Any]:
     :param hyperparams: the output of :func:`resolve`
     """
     kwargs = {k: v for k, v in hyperparams.items() if k not in SPECIAL_KEYS or k == "policy_kwargs"}
+    if isinstance(kwargs.get("train_freq"), list):  # YAML has no tuples; SB3 reads [N, unit] only as one
+        kwargs["train_freq"] = tuple(kwargs["train_freq"])
     for key in ("learning_rate", "actor_learning_rate", "critic_learning_rate"):
         value = kwargs.get(key)
         if isinstance(value, str) and value.startswith("lin_"):

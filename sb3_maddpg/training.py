@@ -1,7 +1,8 @@
-"""Training runs: a scenario, an algorithm and its YAML hyperparameters in, a saved model out.
+"""Training runs: a network, an algorithm and its YAML hyperparameters in, a saved model out.
 
-``train(...)`` writes into its output folder: ``model.zip``, ``config.yml`` (the resolved
-hyperparameters, the environment settings, the seed and the package versions), the per-episode
+``train(...)`` writes into its output folder (:mod:`sb3_maddpg.run_folder` says which folders it may
+write into): ``model.zip``, ``config.yml`` (the resolved hyperparameters, the environment settings,
+the network and its files' SHA-256, the seed and the package versions, :mod:`sb3_maddpg.runs`), the per-episode
 ``learning_curve.csv``, TensorBoard logs under ``tensorboard/``, with a ``validation`` entry
 ``validation.csv`` and ``best_model.zip`` (see :mod:`sb3_maddpg.validation`) and, while it trains with
 ``checkpoint_every``, resumable checkpoints under ``checkpoint/`` (see :mod:`sb3_maddpg.checkpoint`).
@@ -10,6 +11,7 @@ hyperparameters, the environment settings, the seed and the package versions), t
 from __future__ import annotations
 
 import csv
+import inspect
 import shutil
 import time
 from collections.abc import Callable
@@ -18,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
-import yaml
+import numpy as np
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.monitor import Monitor
@@ -34,14 +36,15 @@ from sb3_maddpg.checkpoint import (
     latest_checkpoint,
     write_atomic,
 )
-from sb3_maddpg.common.utils import copy_atomic, data_dir, write_text_atomic
+from sb3_maddpg.common.utils import copy_atomic, data_dir
+from sb3_maddpg.divergence import CHECK_EVERY, StopOnDivergence, check_finite
 from sb3_maddpg.envs.joint_env import make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import catalogue_settings, trained_settings
-from sb3_maddpg.runs import load_run_config, run_network, versions
+from sb3_maddpg.run_folder import RunFolder
+from sb3_maddpg.runs import load_run_config, run_network, versions, write_run_config
 from sb3_maddpg.validation import FILES as VALIDATION_FILES
 from sb3_maddpg.validation import ValidationCallback, ValidationSettings
-from sb3_maddpg.validation import remove_leftovers as remove_validation_leftovers
 
 
 @dataclass(frozen=True)
@@ -58,7 +61,7 @@ class AlgoSpec:
 
     load_class: Callable[[], type[BaseAlgorithm]]
     wrap_env: Callable[[gym.Env], gym.Env] = lambda env: env
-    make_vec_env: Callable[[str, dict[str, Any], int, int], VecEnv] | None = None
+    make_vec_env: Callable[[str | None, dict[str, Any], int, int], VecEnv] | None = None
     load_predictor: Callable[[Path, gym.Env], Any] | None = None
 
     def predictor(self, path: Path, env: gym.Env) -> Any:
@@ -103,7 +106,7 @@ def _load_joint_dqn(path: Path, env: gym.Env) -> Any:
 
 
 def _shared_vec_env(phase_scores: bool) -> Callable[[str, dict[str, Any], int, int], VecEnv]:
-    def make(scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int) -> VecEnv:
+    def make(scenario: str | None, env_kwargs: dict[str, Any], n_envs: int, seed: int) -> VecEnv:
         from sb3_maddpg.baselines import make_shared_vec_env
 
         return make_shared_vec_env(scenario, env_kwargs, n_envs, seed, phase_scores=phase_scores)
@@ -255,6 +258,70 @@ def make_vec_env(algo: str, scenario: str | None, env_kwargs: dict[str, Any], n_
     return venv
 
 
+def _default(algo_class: type[BaseAlgorithm], name: str) -> Any:
+    return inspect.signature(algo_class.__init__).parameters[name].default
+
+
+def _available_memory() -> int | None:
+    """Bytes of memory available to new allocations (Linux's MemAvailable), or None where unknown."""
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+def _check_buffer_memory(buffer_size: int, venv: VecEnv, where: str) -> None:
+    """Refuse a replay buffer that cannot fit in memory, before it is allocated (a MemoryError, or the
+    OOM killer, mid-run otherwise): float32 observations and next observations, actions and rewards."""
+    per_transition = 4 * (2 * int(np.prod(venv.observation_space.shape)) + int(np.prod(venv.action_space.shape or (1,))) + 8)
+    needed, available = int(buffer_size) * per_transition, _available_memory()
+    if available is not None and needed > available:
+        raise cfg.ConfigError(
+            f"{where}: buffer_size {buffer_size} needs about {needed / 2**30:.1f} GiB for this network's observations, "
+            f"more than the {available / 2**30:.1f} GiB of memory available: lower buffer_size"
+        )
+
+
+def _build_model(
+    algo_class: type[BaseAlgorithm], hyperparams: dict[str, Any], venv: VecEnv, seed: int, verbose: int, out: Path, where: str
+) -> BaseAlgorithm:
+    """A new run's model; a ConfigError naming the entry when the algorithm cannot be built from it
+    (what the range checks cannot see, e.g. ``activation_fn=5``)."""
+    try:
+        return algo_class(
+            hyperparams.get("policy", "MlpPolicy"),
+            venv,
+            seed=seed,
+            verbose=verbose,
+            tensorboard_log=str(out / "tensorboard"),
+            **cfg.constructor_kwargs(hyperparams),
+        )
+    except (TypeError, ValueError, RuntimeError, AttributeError) as exc:
+        if isinstance(exc, cfg.ConfigError):
+            raise
+        raise cfg.ConfigError(
+            f"{where}: the model cannot be built from these hyperparameters ({type(exc).__name__}: {exc})"
+        ) from None
+
+
+def _hyperparams(
+    config_file: Path, config_key: str | None, scenario: str | None, algo_class: type[BaseAlgorithm], env_kwargs: Any
+) -> tuple[dict[str, Any], str]:
+    """A new run's resolved hyperparameters (the entry ``config_key``, else the scenario's, else
+    ``default``; ``env_kwargs`` over the entry's) and where they come from, for messages."""
+    data = cfg.load_file(config_file)
+    if config_key is not None:
+        cfg.check_key(data, config_key, str(config_file))
+    entry = config_key or scenario or "default"
+    hyperparams = cfg.resolve(data, entry, algo_class, source=str(config_file))
+    cfg.check_env_settings(env_kwargs or {}, "env settings")
+    hyperparams["env_kwargs"] = {**hyperparams["env_kwargs"], **(env_kwargs or {})}
+    return hyperparams, f"{config_file} [{entry}]"
+
+
 def train(
     algo: str,
     network: str | Network | None,
@@ -267,6 +334,7 @@ def train(
     seed: int = 0,
     checkpoint_every: int | None = None,
     resume: bool = False,
+    overwrite: bool = False,
     progress_bar: bool = True,
     verbose: int = 0,
 ) -> Path:
@@ -296,12 +364,16 @@ def train(
     :param checkpoint_every: save a checkpoint every this many network decisions (None: none; a
         resumed run keeps its run's unless given); the checkpoints are removed when the run finishes
     :param resume: continue the interrupted run in ``out_dir`` instead of starting one
+    :param overwrite: replace a finished run in ``out_dir``, once this one has saved its model (see
+        :mod:`sb3_maddpg.run_folder`); without it, a finished run there is refused
     :param progress_bar: show a progress bar
     :param verbose: SB3 verbosity
     """
     spec = algo_spec(algo)
     algo_class = spec.load_class()
-    out = Path(out_dir)
+    cfg.check_seed(seed)
+    folder = RunFolder.resumed(out_dir) if resume else RunFolder.new_run(out_dir, overwrite)
+    out = folder.work  # the run's folder, or its stage while it overwrites a finished run
     checkpoints = out / "checkpoint"
     checkpoint: Checkpoint | None = None
     if resume:
@@ -309,7 +381,7 @@ def train(
             raise CheckpointError(f"a resumed run plays the network and env settings of {out / 'config.yml'}: leave them out")
         given = {"config_file": config_file, "config_key": config_key, "n_timesteps": timesteps}
         run = resumable_run(out, algo=algo, scenario=network, seed=seed, **given)
-        net = run_network(run, out / "config.yml")
+        net, where = run_network(run, out / "config.yml"), str(out / "config.yml")
         checkpoint = latest_checkpoint(checkpoints)
         if checkpoint is None:
             raise CheckpointError(
@@ -322,15 +394,8 @@ def train(
     else:
         net = Network.of(network)
         config_file = Path(config_file) if config_file else default_config_file(algo)
-        data = cfg.load_file(config_file)
-        if config_key is not None:
-            cfg.check_key(data, config_key, str(config_file))
-        entry = config_key or net.scenario or "default"
-        hyperparams = cfg.resolve(data, entry, algo_class, source=str(config_file))
-        hyperparams["env_kwargs"] = {**hyperparams["env_kwargs"], **(env_kwargs or {})}
-        n_timesteps = int(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
-        if n_timesteps < 1:
-            raise cfg.ConfigError(f"the number of timesteps must be >= 1, got {n_timesteps}")
+        hyperparams, where = _hyperparams(config_file, config_key, net.scenario, algo_class, env_kwargs)
+        n_timesteps = cfg.check_timesteps(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
         if any(checkpoints.glob("step-*/manifest.json")):
             raise CheckpointError(
                 f"{out} holds a checkpoint of an unfinished run: continue it with `sb3-maddpg train --resume {out}`, "
@@ -338,7 +403,6 @@ def train(
             )
     validation = hyperparams.get("validation")
     if validation is not None:
-        where = f"{config_file} [{entry}]" if not resume else f"{out / 'config.yml'}"
         validation = ValidationSettings.from_config(validation, where)
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
@@ -356,70 +420,76 @@ def train(
     else:
         curve = LearningCurveCallback(curve_path, per_decision, checkpoint.episodes, checkpoint.state["elapsed"])
     try:
-        callbacks: list[BaseCallback] = [curve]
-        if checkpoint is None:
-            out.mkdir(parents=True, exist_ok=True)  # after the env: bad input leaves no empty run folder
-            shutil.rmtree(checkpoints, ignore_errors=True)  # partial checkpoints an earlier run left
-            remove_validation_leftovers(out)  # an earlier run's best model is not this run's
-            model = algo_class(
-                hyperparams.get("policy", "MlpPolicy"),
-                venv,
-                seed=seed,
-                verbose=verbose,
-                tensorboard_log=str(out / "tensorboard"),
-                **cfg.constructor_kwargs(hyperparams),
+        _check_buffer_memory(hyperparams.get("buffer_size", _default(algo_class, "buffer_size")), venv, where)
+        with folder.locked():  # after the env: bad input leaves no run folder
+            learning = False
+            try:
+                callbacks: list[BaseCallback] = [curve]
+                if checkpoint is None:
+                    out.mkdir(parents=True, exist_ok=True)
+                    folder.clear_unfinished()  # an earlier unfinished run's checkpoints and best model are not this run's
+                    model = _build_model(algo_class, hyperparams, venv, seed, verbose, out, where)
+                    resolved = {
+                        "algo": algo,
+                        "scenario": scenario,
+                        "seed": seed,
+                        "n_timesteps": n_timesteps,
+                        "config_file": str(config_file),
+                        "config_key": config_key,
+                        "checkpoint_every": checkpoint_every,
+                        "hyperparams": {k: v for k, v in hyperparams.items() if k != "policy_kwargs"},
+                        "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
+                        # the catalogue's defaults this run trained under: evaluation keeps them if they change later
+                        "scenario_settings": catalogue_settings(scenario, settings.get("preset")),
+                        "network": net.record(),
+                        "versions": versions(),
+                    }
+                    write_run_config(out, resolved)
+                else:
+                    folder.remove_temporaries()  # validations the kill interrupted
+                    checkpoint.restore_envs(venv)
+                    model = checkpoint.load_model(algo_class, venv, verbose=verbose, tensorboard_log=str(out / "tensorboard"))
+                    # The curve as it was at the checkpoint: rows of episodes finished after it are dropped.
+                    copy_atomic(checkpoint.folder / "learning_curve.csv", curve_path)
+                    checkpoint.restore_extras(out, VALIDATION_FILES)
+                    callbacks.append(RestoreRandomState(checkpoint.state))
+                if validation is not None:
+                    callbacks.append(ValidationCallback(validation, out, scenario, env_kwargs, per_decision, verbose))
+                kept = f"its checkpoints from before are kept in {checkpoints}" if checkpoint_every else "no model was saved"
+                callbacks.append(StopOnDivergence(CHECK_EVERY * per_decision, kept))
+                if checkpoint_every is not None:
+                    extras = [out / name for name in VALIDATION_FILES]
+                    callbacks.append(CheckpointCallback(checkpoints, checkpoint_every, curve, extras))
+                learning = True
+            finally:
+                if not learning and checkpoint is None:
+                    folder.abandon()  # a start that failed leaves nothing half-written
+            model.learn(
+                n_timesteps * per_decision - model.num_timesteps,
+                callback=CallbackList(callbacks),
+                progress_bar=progress_bar,
+                reset_num_timesteps=checkpoint is None,
             )
-            resolved = {
-                "algo": algo,
-                "scenario": scenario,
-                "seed": seed,
-                "n_timesteps": n_timesteps,
-                "config_file": str(config_file),
-                "config_key": config_key,
-                "checkpoint_every": checkpoint_every,
-                "hyperparams": {k: v for k, v in hyperparams.items() if k != "policy_kwargs"},
-                "policy_kwargs": repr(hyperparams.get("policy_kwargs", {})),
-                # the catalogue's defaults this run trained under: evaluation keeps them if they change later
-                "scenario_settings": catalogue_settings(scenario, settings.get("preset")),
-                "network": net.record(),
-                "versions": versions(),
-            }
-            write_text_atomic(out / "config.yml", yaml.safe_dump(resolved, sort_keys=False))
-        else:
-            checkpoint.restore_envs(venv)
-            model = checkpoint.load_model(algo_class, venv, verbose=verbose, tensorboard_log=str(out / "tensorboard"))
-            # The curve as it was at the checkpoint: rows of episodes finished after it are dropped.
-            copy_atomic(checkpoint.folder / "learning_curve.csv", curve_path)
-            checkpoint.restore_extras(out, VALIDATION_FILES)
-            callbacks.append(RestoreRandomState(checkpoint.state))
-        if validation is not None:
-            callbacks.append(ValidationCallback(validation, out, scenario, env_kwargs, per_decision, verbose))
-        if checkpoint_every is not None:
-            extras = [out / name for name in VALIDATION_FILES]
-            callbacks.append(CheckpointCallback(checkpoints, checkpoint_every, curve, extras))
-        model.learn(
-            n_timesteps * per_decision - model.num_timesteps,
-            callback=CallbackList(callbacks),
-            progress_bar=progress_bar,
-            reset_num_timesteps=checkpoint is None,
-        )
-        write_atomic(out / "model.zip", model.save)  # an interrupted save never leaves half a model
-        shutil.rmtree(checkpoints, ignore_errors=True)  # the run is complete: nothing is left to resume
+            check_finite(model, kept)
+            write_atomic(out / "model.zip", model.save)  # an interrupted save never leaves half a model
+            shutil.rmtree(checkpoints, ignore_errors=True)  # the run is complete: nothing is left to resume
+            folder.promote()  # an overwrite replaces the finished run only now
     finally:
         venv.close()
         curve.close()
-    return out / "model.zip"
+    return folder.out / "model.zip"
 
 
 def resumable_run(out_dir: str | Path, **expected: Any) -> dict[str, Any]:
-    """The settings (``config.yml``) of the run in ``out_dir``, for :func:`train` to resume it.
+    """The settings (``config.yml``) of the run in ``out_dir`` (or of its interrupted overwrite), for
+    :func:`train` to resume it.
 
     :param out_dir: the run's folder
     :param expected: settings the caller asks for (``algo=``, ``seed=``, ...; None: any): a
         :class:`~sb3_maddpg.checkpoint.CheckpointError` unless the run has them
     """
     out = Path(out_dir)
-    run = load_run_config(out / "model.zip")
+    run = load_run_config(RunFolder.resumed(out).work / "model.zip")
     if run is None:
         raise CheckpointError(
             f"{out} has no config.yml of a `sb3-maddpg train` run: nothing to resume; "

@@ -41,11 +41,12 @@ from sb3_maddpg.checkpoint import random_state, set_random_state
 from sb3_maddpg.common.utils import write_atomic
 from sb3_maddpg.config import ConfigError, did_you_mean
 from sb3_maddpg.envs.errors import SimulationError, SimulationWarning
+from sb3_maddpg.run_folder import VALIDATION_TEMP
 
 BEST_MODEL = "best_model.zip"
 CSV = "validation.csv"
 FILES = (CSV, BEST_MODEL)  # what a run keeps in its checkpoints
-TEMP_PREFIX = ".validation-"  # candidates being validated, inside the run's folder
+TEMP_PREFIX = VALIDATION_TEMP  # candidates being validated, inside the run's folder
 FIELDS = ("seeds", "start", "every")
 
 
@@ -116,7 +117,7 @@ class ValidationCallback(BaseCallback):
 
     :param settings: when and on which seeds
     :param out_dir: the run's folder (its ``config.yml`` must exist: the validation reads the env settings from it)
-    :param scenario: the catalogue scenario
+    :param scenario: the catalogue scenario, or None (``env_kwargs`` then name the network's files)
     :param env_kwargs: the training's env settings
     :param steps_per_decision: SB3 timesteps per network decision (one per agent for the shared baselines)
     :param verbose: 1: print each validation's result
@@ -126,7 +127,7 @@ class ValidationCallback(BaseCallback):
         self,
         settings: ValidationSettings,
         out_dir: Path,
-        scenario: str,
+        scenario: str | None,
         env_kwargs: Mapping[str, Any],
         steps_per_decision: int = 1,
         verbose: int = 0,
@@ -221,17 +222,6 @@ class ValidationCallback(BaseCallback):
                 writer.writerow(row)
 
         write_atomic(self.csv_path, write)  # a kill mid-write keeps the previous rows
-
-
-def remove_leftovers(out_dir: Path) -> None:
-    """Remove what an earlier run in ``out_dir`` left of its validation: its files and killed validations' temporary folders.
-
-    :param out_dir: the run's folder
-    """
-    for name in FILES:
-        (out_dir / name).unlink(missing_ok=True)
-    for leftover in out_dir.glob(f"{TEMP_PREFIX}*"):
-        shutil.rmtree(leftover, ignore_errors=True)
 
 
 def validation_seconds(out_dir: Path) -> float:

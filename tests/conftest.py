@@ -91,9 +91,9 @@ def netgenerate(tmp_path: Path, *args: str) -> Path:
     return out
 
 
-def sumo_children() -> set[int]:
-    """Process ids of this process's SUMO children (running or not yet reaped), read from /proc."""
-    me, found = os.getpid(), set()
+def sumo_children(parent: int | None = None) -> set[int]:
+    """Process ids of the SUMO children (running or not yet reaped) of this process or of ``parent``, read from /proc."""
+    me, found = parent or os.getpid(), set()
     for proc in Path("/proc").iterdir():
         if not proc.name.isdigit():
             continue
@@ -107,6 +107,15 @@ def sumo_children() -> set[int]:
         if ppid == me and (name.startswith("sumo") or Path(cmdline).name.startswith("sumo")):
             found.add(int(proc.name))
     return found
+
+
+def cli_error(capsys: pytest.CaptureFixture[str]) -> str:
+    """The one line ``sb3-maddpg: error: ...`` that the CLI wrote to stderr (failing on a traceback or more lines)."""
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("sb3-maddpg: error: "), err
+    return lines[0]
 
 
 def run_episode(env: JointTrafficEnv, policy: Callable[[np.ndarray], Any], seed: int = 0) -> list[tuple]:

@@ -147,7 +147,7 @@ def test_fixed_sumo_seed_repeats_every_episode(open_env) -> None:
 def test_sumocfg_gives_the_scenario(open_env) -> None:
     env = open_env(sumocfg=TINY_CFG)
     pe = env.parallel_env
-    assert (pe.begin, pe.end, pe.name) == (0, 300, "scenario")
+    assert (pe.begin, pe.end, pe.name) == (0, 300, "tiny/scenario")  # the config's folder and name
     assert pe.possible_agents == ["A0", "A1", "B0", "B1"]
     env.reset(seed=0)
     _, _, _, truncated, _ = env.step(np.zeros(4, dtype=int))

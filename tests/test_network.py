@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import TINY_CFG, TINY_NET, TINY_ROUTES, run_episode, tiny_files
+from conftest import TINY_CFG, TINY_NET, TINY_ROUTES, cli_error, run_episode, tiny_files
 
 from sb3_maddpg.cli import main
 from sb3_maddpg.compare import compare
@@ -51,14 +51,6 @@ def _half_demand(tmp_path: Path) -> Path:
     return path
 
 
-def _error(capsys: pytest.CaptureFixture[str]) -> str:
-    err = capsys.readouterr().err
-    assert "Traceback" not in err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("sb3-maddpg: error: "), err
-    return lines[0]
-
-
 def _train_own(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> tuple[Path, Path, Path]:
     """Train 30 decisions on copies of the tiny files through the CLI; (run folder, net, routes)."""
     net, routes = tiny_files(tmp_path, name="mine")
@@ -94,17 +86,17 @@ def test_a_changed_file_of_a_run_is_a_one_line_error_unless_other_demand_is_aske
     out, net, routes = _train_own(tmp_path, capsys)
     routes.write_text(_half_demand(tmp_path).read_text())
     assert main(["evaluate", "--controller", str(out / "model.zip")]) == 2
-    line = _error(capsys)
+    line = cli_error(capsys)
     assert f"the route file {routes} changed" in line and "--route-file" in line
     # Other demand on purpose: the network is still checked, the demand is the one given.
     assert main(["evaluate", "--controller", str(out / "model.zip"), "--route-file", str(routes)]) == 0
     capsys.readouterr()
     net.write_text(net.read_text().replace("<net ", "<net  ", 1))
     assert main(["evaluate", "--controller", str(out / "model.zip"), "--route-file", str(routes)]) == 2
-    assert f"the net file {net} changed" in _error(capsys)
+    assert f"the net file {net} changed" in cli_error(capsys)
     net.unlink()
     assert main(["train", "--resume", str(out), "--no-progress"]) == 2
-    assert str(net) in _error(capsys)
+    assert str(net) in cli_error(capsys)
 
 
 def test_demand_swap_keeps_the_scenario_settings_and_changes_the_traffic(tmp_path: Path, open_env) -> None:
@@ -194,11 +186,10 @@ def test_import_osm_builds_a_scenario_that_trains_and_evaluates(tmp_path: Path, 
     assert "4 traffic lights" in printed and "scenario.sumocfg" in printed
     cfg = out / "scenario.sumocfg"
     assert sorted(p.name for p in out.iterdir()) == ["demand.rou.xml", "network.net.xml", "scenario.sumocfg"]
-    demand = (out / "demand.rou.xml").read_text()
     demand_args = ["--seed", "3", "--period", "3", "--end", "600"]
     assert main(["import-osm", str(osm), "--out", str(tmp_path / "again"), *demand_args]) == 0
-    strip = lambda t: re.sub(r"<!--.*?-->", "", t, flags=re.S)  # noqa: E731 - the tools' dated headers
-    assert strip((tmp_path / "again" / "demand.rou.xml").read_text()) == strip(demand)  # seeded
+    for name in ("network.net.xml", "demand.rou.xml"):  # byte-identical: a run's record of them still holds
+        assert (tmp_path / "again" / name).read_bytes() == (out / name).read_bytes()
 
     env = make_env(sumocfg=cfg, preset="resco")
     try:
@@ -242,7 +233,7 @@ def test_import_osm_bad_input_is_a_one_line_error(tmp_path: Path, capsys, case: 
         out.mkdir()
         (out / "network.net.xml").write_text("mine")
     assert main(["import-osm", str(osm), "--out", str(out)]) == 2
-    assert match in _error(capsys)
+    assert match in cli_error(capsys)
     assert (not out.exists()) if case != "taken" else [p.name for p in out.iterdir()] == ["network.net.xml"]
 
 
@@ -301,7 +292,7 @@ def test_bad_network_input_is_a_one_line_error_and_writes_nothing(tmp_path: Path
         argv += ["--out", str(out), "--no-progress", "-c" if command == "train" else "--algos", "x"]
         argv[-1] = str(_config(tmp_path)) if command == "train" else "fixed"
     assert main(argv) == 2
-    assert BAD_NETWORKS[case] in _error(capsys)
+    assert BAD_NETWORKS[case] in cli_error(capsys)
     assert not out.exists()
 
 
@@ -311,7 +302,7 @@ def test_a_damaged_network_record_of_a_run_is_a_one_line_error(tmp_path: Path, c
     run["network"] = ["not", "a", "record"]
     (out / "config.yml").write_text(yaml.safe_dump(run))
     assert main(["evaluate", "--controller", str(out / "model.zip")]) == 2
-    assert "network record is damaged" in _error(capsys)
+    assert "network record is damaged" in cli_error(capsys)
 
 
 def test_compare_on_own_files_resumes_without_file_arguments(tmp_path: Path, capsys) -> None:
@@ -320,14 +311,69 @@ def test_compare_on_own_files_resumes_without_file_arguments(tmp_path: Path, cap
     network = Network(net_file=net, route_files=[routes])
     first = compare(network, "fixed,max-pressure", out, seeds=[0], env_kwargs={"preset": "resco"}, progress=False)
     assert first["settings"]["scenario"] == "mine" and "mine" in (out / "results.md").read_text()
-    again = compare(None, "fixed,max-pressure", out, seeds=[0], progress=False)
-    assert again["rows"] == first["rows"]
+    capsys.readouterr()
+    assert main(["compare", "--out", str(out), "--no-progress"]) == 0  # network, preset, controllers, seeds recorded
+    assert compare(None, None, out, progress=False)["rows"] == first["rows"]
     routes.write_text(_half_demand(tmp_path).read_text())
-    assert main(["compare", "--out", str(out), "--algos", "fixed", "--seeds", "0", "--no-progress"]) == 2
-    assert "changed" in _error(capsys)
+    assert main(["compare", "--out", str(out), "--no-progress"]) == 2
+    line = cli_error(capsys)
+    assert f"the route file {routes} changed since {out / 'compare.json'} recorded it" in line
+    assert "--route-file" not in line  # compare cannot play other demand in the same folder
+
+
+def test_network_settings_are_no_env_settings(tmp_path: Path, capsys) -> None:
+    conf = tmp_path / "net.yml"
+    conf.write_text(yaml.safe_dump({"tiny": {"env_kwargs": {"route_file": str(TINY_ROUTES)}}}))
+    assert main(["train", "--scenario", "tiny", "-c", str(conf), "--out", str(tmp_path / "out"), "--no-progress"]) == 2
+    assert "env_kwargs 'route_file' names the network" in cli_error(capsys)
+    with pytest.raises(ValueError, match="env_kwargs 'tls_ids' names the network"):
+        compare("tiny", "fixed", tmp_path / "cmp", env_kwargs={"tls_ids": ["A0"]}, progress=False)
+    assert not (tmp_path / "out").exists() and not (tmp_path / "cmp").exists()
+
+
+def test_a_window_given_for_the_run_network_stays_with_it(tmp_path: Path, capsys) -> None:
+    out, _, _ = _train_own(tmp_path, capsys)  # --end 300 on a copy of tiny's files
+    assert len(evaluate(str(out / "model.zip"))["series"]) == 5
+    # On another network file the run's window does not apply (its time base may differ): tiny's 0-300 s.
+    other = tmp_path / "other"
+    other.mkdir()
+    net, routes = tiny_files(other, net_edit=lambda t: t.replace("<net ", "<net  ", 1))
+    assert len(evaluate(str(out / "model.zip"), Network(net_file=net, route_files=[routes]))["series"]) == 60
+
+
+def test_a_sumocfg_records_its_additional_files(tmp_path: Path, capsys) -> None:
+    net, routes = tiny_files(tmp_path)
+    extra = tmp_path / "extra.add.xml"
+    extra.write_text('<additional><vType id="slow" maxSpeed="5"/></additional>')
+    cfg = tmp_path / "mine.sumocfg"
+    cfg.write_text(
+        TINY_CFG.read_text()
+        .replace("net.net.xml", net.name)
+        .replace("routes.rou.xml", routes.name)
+        .replace("    </input>", '        <additional-files value="extra.add.xml"/>\n    </input>')
+    )
+    record = Network(sumocfg=cfg).record()
+    assert [f["role"] for f in record["files"]] == ["sumocfg", "net", "additional", "route"]
+    extra.write_text('<additional><vType id="slow" maxSpeed="6"/></additional>')
+    with pytest.raises(ScenarioError, match=f"the additional file {extra} changed"):
+        Network.from_record(record, "run/config.yml")
+
+
+def test_damaged_network_records_are_one_line_errors() -> None:
+    for record in (["not", "a", "record"], {"files": ["x"]}, {"files": "x"}):
+        with pytest.raises(ScenarioError, match="network record is damaged"):
+            Network.from_record(record, "run/config.yml")
+    assert Network.digests({"files": ["x"]}) == [("tls_ids", ())]
 
 
 def test_network_names_and_records() -> None:
+    assert Network("tiny", tls_ids="B1,A0").label == "tiny (lights A0, B1)"  # sorted, as the agents are
+    with pytest.raises(ScenarioError, match="names no traffic light"):
+        Network("tiny", tls_ids=",")
+    with pytest.raises(ScenarioError, match="must be traffic light ids"):
+        Network("tiny", tls_ids=5)
+    with pytest.raises(ScenarioError, match="route files must be paths"):
+        Network("tiny", route_files=5)
     assert Network("tiny").label == "tiny"
     assert Network(net_file=TINY_NET, route_files=str(TINY_ROUTES)).label == "net"
     assert Network(sumocfg=TINY_CFG).label == "tiny/scenario"

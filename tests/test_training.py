@@ -62,7 +62,7 @@ def test_shipped_config_resolves_for_every_entry() -> None:
         ({"n_timesteps": "many"}, r"n_timesteps must be int"),
         ({"env_kwargs": ["resco"]}, r"env_kwargs must be dict"),
         ({"policy_kwargs": "dict(net_arch=[64,"}, r"policy_kwargs .* is not a valid expression"),
-        ({"n_envs": 0}, r"n_envs must be >= 1"),
+        ({"n_envs": 0}, r"n_envs must be a whole number >= 1"),
     ],
 )
 def test_bad_config_entries_are_named(entry: dict, match: str) -> None:

@@ -129,11 +129,11 @@ class TeamVecMonitor(VecEnvWrapper):
 
 
 def make_shared_vec_env(
-    scenario: str, env_kwargs: dict[str, Any], n_envs: int, seed: int, phase_scores: bool = False
+    scenario: str | None, env_kwargs: dict[str, Any], n_envs: int, seed: int, phase_scores: bool = False
 ) -> VecEnv:
     """The SB3 VecEnv of ``n_envs`` copies of a network, one entry per intersection.
 
-    :param scenario: the catalogue scenario
+    :param scenario: the catalogue scenario, or None (``env_kwargs`` then name the network's files)
     :param env_kwargs: arguments of :func:`sb3_maddpg.envs.make_parallel_env` (the same as the joint env's)
     :param n_envs: copies of the network, each in its own process when n_envs > 1
     :param seed: base seed (copy i gets seed + i)

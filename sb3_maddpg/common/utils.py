@@ -1,5 +1,6 @@
 """Small helpers shared across the package."""
 
+import errno
 import json
 import math
 import os
@@ -65,6 +66,10 @@ def write_atomic(path: str | Path, write: Callable[[Path], Any]) -> Path:
         write(tmp)
         os.chmod(tmp, 0o666 & ~UMASK)  # mkstemp's 0600 would make results unreadable to others
         os.replace(tmp, path)
+    except OSError as exc:
+        if exc.errno == errno.ENOSPC:  # say which file: the disk's message names none
+            raise OSError(exc.errno, f"no space left on the device to write {path}: free some space and run again") from None
+        raise
     finally:
         tmp.unlink(missing_ok=True)
     return path

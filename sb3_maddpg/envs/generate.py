@@ -142,10 +142,14 @@ def _run(cmd: Sequence[str]) -> None:
         raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
 
 
-def _strip_header(path: Path) -> None:
-    """Remove SUMO's ``<!-- generated on DATE ... -->`` header (date and absolute paths) for reproducible files."""
+def strip_header(path: Path, count: int = 1) -> None:
+    """Remove SUMO's ``<!-- generated on DATE ... -->`` headers (date and absolute paths) for reproducible files.
+
+    :param path: the file SUMO's tool wrote
+    :param count: how many headers to remove (randomTrips' route file has its own and duarouter's)
+    """
     text = path.read_text(encoding="utf-8")
-    path.write_text(_HEADER_RE.sub("", text, count=1), encoding="utf-8")
+    path.write_text(_HEADER_RE.sub("", text, count=count), encoding="utf-8")
 
 
 def _netbuild_options(green_time: int) -> list[str]:
@@ -363,7 +367,7 @@ def generate_paper_standin(
                 *_netbuild_options(green),
             ]
         )
-    _strip_header(files["net"])
+    strip_header(files["net"])
     weights = {nid: w for nid, (_x, _y, w) in _STANDIN_FRINGE.items()}
     routes = _od_routes(files["net"], weights)
     periods = [(0.0, period, peak_veh_per_hour), (period, 2 * period, recovery_veh_per_hour)]
@@ -441,7 +445,7 @@ def generate_tiny(
             *_netbuild_options(p["green_time_s"]),
         ]
     )
-    _strip_header(files["net"])
+    strip_header(files["net"])
     routes = _od_routes(files["net"])
     periods = [(0.0, p["end_s"], veh_per_hour)]
     n_veh = write_routes(files["routes"], routes, periods, seed=seed + 1)

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from sb3_maddpg.envs.errors import ScenarioError
-from sb3_maddpg.envs.scenarios import get_scenario, read_sumocfg
+from sb3_maddpg.envs.scenarios import get_scenario, read_sumocfg, sumocfg_additionals
 
 # make_env's arguments that name the network (the rest are env settings).
 NETWORK_KEYS = ("net_file", "route_file", "sumocfg", "tls_ids")
@@ -46,22 +46,30 @@ def sha256(path: Path) -> str:
 def _paths(value: str | Path | Sequence[str | Path] | None) -> tuple[Path, ...]:
     if value is None:
         return ()
+    if not isinstance(value, (str, Path, list, tuple)) or not all(isinstance(p, (str, Path)) for p in _items(value)):
+        raise ScenarioError(f"route files must be paths (a string, or a list of them), got {value!r}")
     items = value.split(",") if isinstance(value, str) else [value] if isinstance(value, Path) else list(value)
     return tuple(Path(str(p).strip()).expanduser().resolve() for p in items if str(p).strip())
 
 
+def _items(value: Any) -> list[Any]:
+    return list(value) if isinstance(value, (list, tuple)) else [value]
+
+
 def parse_tls_ids(value: str | Sequence[str] | None) -> tuple[str, ...] | None:
-    """Traffic light ids from ``"A,B"`` or a sequence, without repeats; None or empty: every light.
+    """Traffic light ids from ``"A,B"`` or a sequence, sorted, without repeats; None: every light.
 
     :param value: the ids
     """
     if value is None:
         return None
-    items = value.split(",") if isinstance(value, str) else list(value)
-    if not all(isinstance(i, str) for i in items):
+    items = value.split(",") if isinstance(value, str) else list(value) if isinstance(value, (list, tuple)) else None
+    if items is None or not all(isinstance(i, str) for i in items):
         raise ScenarioError(f"tls_ids must be traffic light ids (strings), got {value!r}")
-    ids = tuple(dict.fromkeys(i.strip() for i in items if i.strip()))
-    return ids or None
+    ids = tuple(sorted({i.strip() for i in items if i.strip()}))
+    if not ids:
+        raise ScenarioError(f"--tls {value!r} names no traffic light: give ids like A0,B1 (or leave it out for every light)")
+    return ids
 
 
 @dataclass(frozen=True)
@@ -84,6 +92,8 @@ class Network:
     def __post_init__(self) -> None:
         for name in ("net_file", "sumocfg"):
             value = getattr(self, name)
+            if value is not None and not isinstance(value, (str, Path)):
+                raise ScenarioError(f"{name} must be a path, got {value!r}")
             object.__setattr__(self, name, Path(value).expanduser().resolve() if value else None)
         object.__setattr__(self, "route_files", _paths(self.route_files))
         object.__setattr__(self, "tls_ids", parse_tls_ids(self.tls_ids))
@@ -108,7 +118,8 @@ class Network:
         :param value: a scenario name, a Network, or None (then ``files`` name the network)
         :param files: ``net_file``, ``route_file`` (or ``route_files``), ``sumocfg``, ``tls_ids``
         """
-        routes = files.pop("route_file", None) or files.pop("route_files", None)
+        routes = files.pop("route_file", None)
+        routes = files.pop("route_files", None) if routes is None else routes
         if isinstance(value, Network):
             if files.get("net_file") or files.get("sumocfg"):
                 raise ScenarioError("give either a Network or net_file/sumocfg, not both")
@@ -164,7 +175,8 @@ class Network:
         return kwargs
 
     def files(self) -> list[tuple[str, Path]]:
-        """(role, path) of every file the network is read from: ``sumocfg``, ``net``, then each ``route``."""
+        """(role, path) of every file the network is read from: ``sumocfg``, ``net``, a sumocfg's
+        ``additional`` files, then each ``route``."""
         if self.scenario is not None:
             sc = get_scenario(self.scenario)
             return [("net", sc.net_file), *(("route", p) for p in (self.route_files or sc.route_files))]
@@ -173,6 +185,7 @@ class Network:
                 raise ScenarioError(f"SUMO configuration {self.sumocfg} does not exist or is not a file")
             net, routes, _, _ = read_sumocfg(self.sumocfg)
             found = [("sumocfg", self.sumocfg), ("net", net)]
+            found += [("additional", p) for p in sumocfg_additionals(self.sumocfg)]  # programs or traffic of their own
             return [*found, *(("route", p) for p in (self.route_files or routes))]
         return [("net", self.net_file), *(("route", p) for p in self.route_files)]
 
@@ -196,14 +209,16 @@ class Network:
         }
 
     @classmethod
-    def from_record(cls, record: Mapping[str, Any], where: str, route_files: Any = None) -> Network:
+    def from_record(cls, record: Mapping[str, Any], where: str, route_files: Any = None, demand_hint: str = "") -> Network:
         """The network a run recorded, after checking that none of its files changed.
 
         :param record: the run's :meth:`record`
         :param where: the file that holds the record (for messages)
         :param route_files: other demand to play on purpose (its route files are then not checked)
+        :param demand_hint: what the message of a changed route file adds (how to play other demand, where one can)
         """
-        if not isinstance(record, Mapping) or not isinstance(record.get("files", []), list):
+        entries = record.get("files", []) if isinstance(record, Mapping) else None
+        if not isinstance(entries, list) or not all(isinstance(f, Mapping) for f in entries):
             raise ScenarioError(f"{where}: its network record is damaged (not a mapping with a list of files)")
         try:
             network = cls(
@@ -215,20 +230,30 @@ class Network:
             )
         except (TypeError, ValueError) as exc:
             raise ScenarioError(f"{where}: its network record cannot be used ({' '.join(str(exc).split())})") from None
-        replaced = network.with_demand(route_files)
-        recorded = [f for f in record.get("files", []) if not (route_files and f.get("role") == "route")]
+        recorded = [f for f in entries if not (route_files and f.get("role") == "route")]
         now = [(role, path) for role, path in network.files() if not (route_files and role == "route")]
+        if [f.get("role") for f in recorded] != [role for role, _ in now]:
+            raise ScenarioError(f"{where} records other network files than the network has now: name the network again")
         for entry, (role, path) in zip(recorded, now):
             if not path.is_file():
                 raise ScenarioError(
                     f"the {role} file {path} that {where} records is gone: restore it, or name the network again"
                 )
             if sha256(path) != entry.get("sha256"):
-                hint = "; pass --route-file to play other demand on purpose" if role == "route" else ""
+                hint = demand_hint if role == "route" else ""
                 raise ScenarioError(
-                    f"the {role} file {path} changed since the run recorded in {where} used it (SHA-256 "
+                    f"the {role} file {path} changed since {where} recorded it (SHA-256 "
                     f"{str(entry.get('sha256'))[:12]}... then, {sha256(path)[:12]}... now): restore it{hint}"
                 )
-        if len(recorded) != len(now):
-            raise ScenarioError(f"{where} records {len(recorded)} network files, but the network has {len(now)} now")
-        return replaced
+        return network.with_demand(route_files)
+
+    @staticmethod
+    def digests(record: Mapping[str, Any] | None) -> list[tuple[Any, Any]]:
+        """(role, SHA-256) of each file of a record, with its agent lights: what makes two recorded networks the same.
+
+        :param record: a :meth:`record` (None or a damaged one: no files)
+        """
+        if not isinstance(record, Mapping) or not isinstance(record.get("files"), list):
+            return []
+        files = [(f.get("role"), f.get("sha256")) for f in record["files"] if isinstance(f, Mapping)]
+        return [*files, ("tls_ids", tuple(sorted(record.get("tls_ids") or ())))]

@@ -31,6 +31,7 @@ from typing import Any
 import sumo
 
 from sb3_maddpg.envs.errors import ScenarioError
+from sb3_maddpg.envs.generate import strip_header
 from sb3_maddpg.envs.sumo import sumo_binary
 
 NET, DEMAND, CONFIG = "network.net.xml", "demand.rou.xml", "scenario.sumocfg"
@@ -138,6 +139,7 @@ def _build(source: Path, out: Path, seed: int, period: float, begin: float, end:
         work = Path(tmp)
         netconvert = [sumo_binary("netconvert"), "--osm-files", str(source), "-o", str(work / NET), *NETCONVERT_OPTIONS]
         _run([*netconvert, "--no-warnings"], "netconvert", source)
+        strip_header(work / NET)  # the same map gives byte-identical files (a run records their SHA-256)
         lights = ET.parse(work / NET).getroot().findall("tlLogic")
         if not lights:
             raise ScenarioError(
@@ -150,6 +152,7 @@ def _build(source: Path, out: Path, seed: int, period: float, begin: float, end:
         trips += ["-b", f"{begin:g}", "-e", f"{end:g}", "--validate", "--fringe-factor", "10", "--vehicle-class", "passenger"]
         trips += ["--prefix", "veh", "--remove-loops"]
         _run(trips, "randomTrips.py", source)
+        strip_header(work / DEMAND, count=2)
         vehicles = len(ET.parse(work / DEMAND).getroot().findall("vehicle"))
         if vehicles == 0:
             raise ScenarioError(f"randomTrips.py found no route through {source}'s network: is it connected?")

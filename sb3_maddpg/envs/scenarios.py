@@ -22,6 +22,8 @@ import yaml
 from sb3_maddpg.common.utils import data_dir
 from sb3_maddpg.envs.errors import ScenarioError
 
+# How long past the demand's last departure an episode may run (to let the network empty).
+MAX_CLEARANCE_S = 3 * 3600
 # Decision interval, yellow time and minimum green (s) of the two presets; scenarios may override.
 PRESETS: dict[str, dict[str, int]] = {
     "paper": {"delta_time": 1, "yellow_time": 4, "min_green": 5},
@@ -247,7 +249,15 @@ def check_sumo_files(net_file: Path, route_files: Sequence[Path], begin: float, 
             "netconvert --tls.guess or pick a network with signals"
         )
     _check_demand_fits(root, net_file, route_files)
-    if not any(first < end and last >= begin for _, _, first, last in route_departures(route_files)):
+    departures = route_departures(route_files)
+    last_departure = max((last for _, _, _, last in departures), default=begin)
+    if end > max(last_departure, begin) + MAX_CLEARANCE_S:
+        raise ScenarioError(
+            f"end={end:.0f} s is more than {MAX_CLEARANCE_S // 3600} h past the demand's last departure "
+            f"({last_departure:g} s): the episode would simulate an empty network for hours; choose an end "
+            f"up to {max(last_departure, begin) + MAX_CLEARANCE_S:g}"
+        )
+    if not any(first < end and last >= begin for _, _, first, last in departures):
         files = ", ".join(str(p) for p in route_files)
         raise ScenarioError(
             f"no vehicle departs between begin={begin:g} and end={end:g} s in {files}: choose the time window of the "
@@ -272,6 +282,23 @@ def _check_demand_fits(net: ET.Element, net_file: Path, route_files: Sequence[Pa
             )
 
 
+def _sumocfg_value(root: ET.Element, *names: str) -> str | None:
+    for name in names:
+        el = root.find(f".//{name}")
+        if el is not None and el.get("value"):
+            return el.get("value")
+    return None
+
+
+def sumocfg_additionals(path: Path) -> tuple[Path, ...]:
+    """The additional files (signal programs, detectors, further traffic, ...) a .sumocfg loads.
+
+    :param path: the .sumocfg file
+    """
+    files = _sumocfg_value(_parse_xml(path, "SUMO configuration"), "additional-files", "a") or ""
+    return tuple((path.parent / p.strip()).resolve() for p in files.split(",") if p.strip())
+
+
 def read_sumocfg(path: Path) -> tuple[Path, tuple[Path, ...], float | None, float | None]:
     """The network, route files, begin and end named by a .sumocfg file.
 
@@ -280,11 +307,7 @@ def read_sumocfg(path: Path) -> tuple[Path, tuple[Path, ...], float | None, floa
     root = _parse_xml(path, "SUMO configuration")
 
     def value(*names: str) -> str | None:
-        for name in names:
-            el = root.find(f".//{name}")
-            if el is not None and el.get("value"):
-                return el.get("value")
-        return None
+        return _sumocfg_value(root, *names)
 
     net = value("net-file", "n")
     if net is None:

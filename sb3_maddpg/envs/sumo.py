@@ -10,6 +10,7 @@ is put into the exception, and a half-started simulation is closed.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import io
 import itertools
 import os
@@ -40,6 +41,8 @@ SUMO_ERRORS: tuple[type[Exception], ...] = (
 SIMULATION_FAILURES: tuple[type[Exception], ...] = (*SUMO_ERRORS, ConnectionError)
 # Seconds a closing SUMO subprocess gets to write its output files and exit before it is killed.
 CLOSE_TIMEOUT_S = 60.0
+
+PR_SET_PDEATHSIG = 1  # prctl option (linux/prctl.h): the signal a child gets when its parent dies
 
 _active_libsumo: Simulation | None = None
 _labels = itertools.count()
@@ -85,6 +88,13 @@ def _capture_stderr_fd() -> Iterator[list[str]]:
             os.close(saved)
             tmp.seek(0)
             out.append(tmp.read().decode(errors="replace"))
+
+
+def _die_with_parent() -> None:
+    """In a SUMO child before it starts: have the kernel kill it when its parent dies, however the parent
+    dies (SIGKILL included), so that no SUMO is left listening on its port (Linux; elsewhere a no-op)."""
+    if sys.platform.startswith("linux"):
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
 
 
 class Simulation:
@@ -152,7 +162,7 @@ class Simulation:
         cmd = [sumo_binary("sumo-gui" if self.use_gui else "sumo"), *self.args, "--remote-port", str(port)]
         if self.use_gui:
             cmd += ["--start", "--quit-on-end"]
-        self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=self._stderr)
+        self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=self._stderr, preexec_fn=_die_with_parent)
         try:
             # SUMO opens its port a few tens of ms after its start: traci.init would sleep a whole
             # second before its first retry. Poll briefly instead, just as patiently overall (60 s).
@@ -199,7 +209,9 @@ class Simulation:
         if not self.running:
             return
         told_to_close = False
-        with contextlib.suppress(*SUMO_ERRORS, OSError):
+        # Any error: after a Ctrl-C that reached SUMO too (one process group), traci's close reads what the cut
+        # exchange left in the socket (struct.error, KeyError, ...); the connection is gone, SUMO is reaped below.
+        with contextlib.suppress(Exception):
             if self.backend == "libsumo":
                 self.api.close()
             else:  # traci's close would wait for the subprocess without a time limit: wait here instead

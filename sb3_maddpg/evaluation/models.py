@@ -5,30 +5,54 @@ from __future__ import annotations
 import json
 import zipfile
 import zlib
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from sb3_maddpg.envs.network import Network
+from sb3_maddpg.envs.network import Network, sha256
 from sb3_maddpg.envs.scenarios import trained_settings
 from sb3_maddpg.runs import load_run_config, run_network
 from sb3_maddpg.training import algo_spec
 
+WINDOW_KEYS = ("begin", "end")  # settings in the time base of the network they were given for
 
-def model_env_kwargs(path: str | Path, scenario: str | None = None, preset: str | None = None) -> dict[str, Any]:
+
+def model_env_kwargs(path: str | Path, network: str | Network | None = None, preset: str | None = None) -> dict[str, Any]:
     """The environment settings a model was trained with (from its config.yml), or {}.
 
+    A window given for the run's network (``--begin``/``--end``) stays with that network: on another one
+    the scenario's or the files' own window applies.
+
     :param path: the model's .zip
-    :param scenario: the scenario it will play (the catalogue settings its run recorded apply on its own)
+    :param network: the network it will play: a catalogue name or a Network (the catalogue settings its
+        run recorded apply on its own scenario)
     :param preset: the preset asked for, if any (the recorded settings apply under the run's own)
     """
     run = load_run_config(path)
     if run is None:
         return {}
-    env_kwargs = run["hyperparams"].get("env_kwargs", {})
+    env_kwargs = dict(run["hyperparams"].get("env_kwargs", {}))
+    target = Network.of(network) if network is not None else None
+    if target is not None and not _same_network_file(run, target):
+        env_kwargs = {k: v for k, v in env_kwargs.items() if k not in WINDOW_KEYS}
+    scenario = target.scenario if target is not None else None
     return trained_settings(env_kwargs, run.get("scenario_settings"), run.get("scenario"), scenario, preset)
 
 
-def model_network(path: str | Path, route_file: Any = None, tls_ids: Any = None) -> Network | None:
+def _same_network_file(run: dict[str, Any], network: Network) -> bool:
+    """Whether a network is read from the same .net.xml (by SHA-256) as the run's, or, for runs from
+    before the record, is the same catalogue scenario."""
+    record = run.get("network")
+    if not isinstance(record, dict) or not isinstance(record.get("files"), list):
+        return run.get("scenario") is not None and run.get("scenario") == network.scenario
+    recorded = next((f.get("sha256") for f in record["files"] if isinstance(f, dict) and f.get("role") == "net"), None)
+    net = next((path for role, path in network.files() if role == "net"), None)
+    return net is not None and net.is_file() and sha256(net) == recorded
+
+
+def model_network(
+    path: str | Path, route_file: str | Sequence[str] | None = None, tls_ids: str | Sequence[str] | None = None
+) -> Network | None:
     """The network a model's run trained on (its files checked), or None without a run record.
 
     :param path: the model's .zip
@@ -36,7 +60,10 @@ def model_network(path: str | Path, route_file: Any = None, tls_ids: Any = None)
     :param tls_ids: other agent lights (None: the run's)
     """
     run = load_run_config(path)
-    return None if run is None else run_network(run, Path(path).with_name("config.yml"), route_file, tls_ids)
+    if run is None:
+        return None
+    hint = "; or pass --route-file to play other demand on purpose"
+    return run_network(run, Path(path).with_name("config.yml"), route_file, tls_ids, hint)
 
 
 def load_model(path: str | Path, env: Any) -> Any:

@@ -8,6 +8,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from sb3_maddpg.config import check_seed
 from sb3_maddpg.controllers import CONTROLLERS, RandomController
 from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.envs.joint_env import make_env
@@ -103,6 +104,9 @@ def evaluate(
     :param seed: the episode's seed (SUMO's seed, and the random controller's)
     :param env_kwargs: further arguments of :func:`sb3_maddpg.make_env` (preset, begin, end, route_file, tls_ids, ...)
     """
+    check_seed(seed)
+    if isinstance(controller, str) and not controller.strip():
+        raise ScenarioError("--controller is empty: give fixed, max-pressure, random, a model's .zip or pretrained:maddpg")
     kwargs = dict(env_kwargs or {})
     network = _network(controller, scenario, {k: kwargs.pop(k) for k in NETWORK_KEYS if k in kwargs})
     if is_pretrained(controller):
@@ -110,7 +114,7 @@ def evaluate(
     elif isinstance(controller, str) and controller not in CONTROLLERS:
         from sb3_maddpg.evaluation.models import model_env_kwargs
 
-        kwargs = {**model_env_kwargs(controller, network.scenario, kwargs.get("preset")), **kwargs}  # as trained
+        kwargs = {**model_env_kwargs(controller, network, kwargs.get("preset")), **kwargs}  # as trained
     with tempfile.TemporaryDirectory(prefix="sb3_maddpg_eval_") as tmp:
         tripinfo, stats = Path(tmp) / "tripinfo.xml", Path(tmp) / "statistics.xml"
         outputs = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]

@@ -334,7 +334,10 @@ class CheckpointCallback(BaseCallback):
     def _on_rollout_start(self) -> None:
         decisions = self._decisions()
         if decisions >= self._next:
-            check_finite(self.model, f"the last good checkpoint is kept in {self.root}")
+            earlier = any(self.root.glob("step-*/manifest.json"))
+            check_finite(
+                self.model, f"the last good checkpoint is kept in {self.root}" if earlier else "no checkpoint was saved"
+            )
             curve_state = {"episodes": self.curve.episodes, "elapsed": self.curve.elapsed}
             save_checkpoint(self.root, self.model, decisions, self.curve.path, curve_state, self.extras)
             self._next = (decisions // self.every + 1) * self.every

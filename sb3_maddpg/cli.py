@@ -218,6 +218,7 @@ class Terminated(KeyboardInterrupt):
 
 
 def _terminate(signum: int, frame: Any) -> None:
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a second SIGTERM must not cut the cleanup short
     raise Terminated
 
 
@@ -265,7 +266,8 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument(
         "--resume",
         metavar="OUT",
-        help="continue the interrupted run in OUT from its last checkpoint, with the settings of OUT/config.yml",
+        help="continue the interrupted run in OUT from its last checkpoint, with the settings of its config.yml "
+        "(an interrupted --overwrite goes on in OUT/.next-run)",
     )
     tr.add_argument(
         "--overwrite",

@@ -153,7 +153,7 @@ def parse_seeds(value: str | Sequence[int]) -> list[int]:
     except ValueError:
         raise cfg.ConfigError(f"--seeds must be comma-separated integers, e.g. 0,1,2; got {value!r}") from None
     if not seeds or min(seeds) < 0 or max(seeds) > cfg.MAX_SEED:
-        raise cfg.ConfigError(f"--seeds must be one or more integers >= 0, got {value!r}")
+        raise cfg.ConfigError(f"--seeds must be one or more integers from 0 to {cfg.MAX_SEED}, got {value!r}")
     return list(dict.fromkeys(seeds))
 
 

@@ -15,6 +15,7 @@ import copy
 import difflib
 import inspect
 import math
+import re
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -192,14 +193,22 @@ def _in_range(low: float, high: float, low_open: bool = False) -> Callable[[Any]
 
 def _positive(value: Any) -> str | None:
     x = _number(value)
-    return None if x is not None and math.isfinite(x) and x > 0 else "a finite number > 0"
+    return None if x is not None and math.isfinite(x) and x > 0 else "a finite number > 0" + _float_hint(value)
+
+
+def _float_hint(value: Any) -> str:
+    """YAML 1.1 reads ``1e-3`` (an exponent without a dot) as text: say how to write the number."""
+    if isinstance(value, str) and re.fullmatch(r"[+-]?\d+[eE][+-]?\d+", value.strip()):
+        return f" (YAML reads {value} as text: write {value.replace('e', '.0e', 1)} or !!float {value})"
+    return ""
 
 
 def _count(minimum: int, maximum: float = math.inf) -> Callable[[Any], str | None]:
     def check(value: Any) -> str | None:
         x = _whole(value)
         ok = x is not None and minimum <= x <= maximum
-        return None if ok else f"a whole number >= {minimum}" + (f" and <= {maximum:.0e}" if maximum < math.inf else "")
+        bound = f" and <= {maximum:.0e}" if maximum < math.inf else ""
+        return None if ok else f"a whole number >= {minimum}{bound}{_float_hint(value)}"
 
     return check
 
@@ -211,7 +220,7 @@ def _learning_rate(value: Any) -> str | None:
             ok = value.startswith("lin_") and math.isfinite(float(number)) and float(number) > 0
         except ValueError:
             ok = False
-        return None if ok else "a number > 0 or lin_<number > 0> (a linear decay to 0)"
+        return None if ok else "a number > 0 or lin_<number > 0> (a linear decay to 0)" + _float_hint(value)
     return _positive(value)
 
 
@@ -225,6 +234,7 @@ def _gradient_steps(value: Any) -> str | None:
     return None if _whole(value) == -1 else _count(1)(value) and "a whole number >= 1, or -1 (as many as decisions)"
 
 
+OBJECT_KEYS = ("action_noise", "replay_buffer_class")  # constructor arguments that only Python can give
 WHOLE_KEYS = ("batch_size", "buffer_size", "learning_starts", "gradient_steps")
 POLICY_SET_BY_ALGORITHM = {"self", "observation_space", "action_space", "lr_schedule", "agent_layout"}
 # What each hyperparameter may be: a check returning None, or what the value must be.
@@ -240,7 +250,7 @@ VALUE_CHECKS: dict[str, Callable[[Any], str | None]] = {
     "train_freq": _train_freq,
     "gradient_steps": _gradient_steps,
     "max_grad_norm": _positive,
-    "noise_std": _in_range(0.0, math.inf),
+    "noise_std": lambda v: None if _positive(v) is None or _number(v) == 0 else "a finite number >= 0",
     "reward_scale": _positive,
     "exploration_fraction": _in_range(0.0, 1.0),
     "exploration_initial_eps": _in_range(0.0, 1.0),
@@ -268,6 +278,12 @@ def check_values(hyperparams: Mapping[str, Any], algo_class: type, where: str) -
         problem = check(hyperparams[key]) if key in hyperparams else None
         if problem:
             raise ConfigError(f"{where}: {key} must be {problem}, got {hyperparams[key]!r}")
+    for key in OBJECT_KEYS:
+        if hyperparams.get(key) is not None:
+            raise ConfigError(
+                f"{where}: {key} takes a Python object, which a YAML entry cannot give: leave it out "
+                f"(or pass it to the algorithm in Python), got {hyperparams[key]!r}"
+            )
     batch, buffer = _whole(hyperparams.get("batch_size")), _whole(hyperparams.get("buffer_size"))
     if batch is not None and buffer is not None and batch > buffer:
         raise ConfigError(f"{where}: batch_size {batch} is larger than buffer_size {buffer}: a batch is drawn from the buffer")

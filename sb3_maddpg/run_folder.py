@@ -22,15 +22,18 @@ import errno
 import fcntl
 import os
 import shutil
+import signal
 from collections.abc import Iterator
 from pathlib import Path
 
+from sb3_maddpg.common.utils import write_text_atomic
 from sb3_maddpg.config import ConfigError
+from sb3_maddpg.runs import load_run_config
 
 CONFIG, MODEL, CHECKPOINTS = "config.yml", "model.zip", "checkpoint"
 # Everything a run writes (the validation's files and temporary folders included).
 RUN_FILES = (MODEL, CONFIG, "learning_curve.csv", "tensorboard", CHECKPOINTS, "validation.csv", "best_model.zip")
-STAGE, LOCK = ".next-run", ".lock"
+STAGE, LOCK, PROMOTING = ".next-run", ".lock", ".promoting"
 VALIDATION_TEMP = ".validation-"  # the prefix of the folders of candidates being validated
 
 
@@ -43,75 +46,86 @@ def _has_checkpoint(folder: Path) -> bool:
 
 
 def check_out(out: str | Path) -> Path:
-    """The run folder named by ``--out``; a RunFolderError for the current folder or a file.
+    """The run folder named by ``--out``; a RunFolderError for the current folder, one above it, the
+    home folder, or a file.
 
     :param out: the folder as given
     """
     if str(out).strip() in ("", "."):
         raise RunFolderError(f"--out {str(out)!r} is the current folder: give a folder for the run, e.g. runs/NAME")
     path = Path(out).expanduser()
-    if path.resolve() == Path.cwd().resolve():
+    where = path.resolve()
+    if where == Path.cwd().resolve():
         raise RunFolderError(f"--out {out} is the current folder: give a folder for the run, e.g. runs/NAME")
+    if where in Path.cwd().resolve().parents or where == Path.home().resolve():
+        raise RunFolderError(f"--out {out} is {where}, a folder above this one or your home: give a folder for the run")
     if path.exists() and not path.is_dir():
         raise RunFolderError(f"--out {out} is a file, not a folder: give a folder for the run")
     return path
 
 
+def _is_run(folder: Path) -> bool:
+    """Whether ``folder/config.yml`` is the record of a ``sb3-maddpg train`` run (whole, not someone else's YAML)."""
+    try:
+        return load_run_config(folder / MODEL) is not None
+    except ConfigError:
+        return False
+
+
 class RunFolder:
     """Where a training writes: ``out`` itself, or ``out/.next-run`` while it overwrites a finished run.
 
+    :meth:`plan` applies the rules of the module docstring (before anything is built, to fail fast, and
+    again under :meth:`locked`, where nothing can change them); :attr:`work` is then where this training
+    writes its files.
+
     :param out: the run's folder
-    :param work: where this training writes its files
+    :param overwrite: a new run may replace a finished one there
+    :param resume: the training resumes the interrupted run there
     """
 
-    def __init__(self, out: Path, work: Path) -> None:
-        self.out = out
-        self.work = work
-        self._created = not out.exists()
-        self._found = {name for name in RUN_FILES if (work / name).exists()}  # an earlier run's files
+    def __init__(self, out: str | Path, overwrite: bool = False, resume: bool = False) -> None:
+        self.out = check_out(out)
+        self.overwrite = overwrite
+        self.resume = resume
+        self._created = not self.out.exists()
+        self.work = self.plan()
+        self._found: set[str] = set()
 
-    @classmethod
-    def new_run(cls, out: str | Path, overwrite: bool = False) -> RunFolder:
-        """The folder of a new run into ``out``, after the rules of the module docstring.
-
-        :param out: the run's folder
-        :param overwrite: replace a finished run there (once the new one has saved its model)
-        """
-        path = check_out(out)
+    def plan(self) -> Path:
+        """Where this training may write, after the rules; a RunFolderError where it may not."""
+        path, stage = self.out, self.out / STAGE
+        if self.resume:  # an interrupted overwrite goes on in its stage while the finished run is there
+            return stage if _has_checkpoint(stage) and (path / MODEL).is_file() else path
         found = [name for name in RUN_FILES if (path / name).exists()]
-        if found and not (path / CONFIG).is_file():
+        if found and not _is_run(path):
             raise RunFolderError(
-                f"{path} holds {', '.join(found)} but no config.yml of a `sb3-maddpg train` run: they are not a run's, "
-                "and a run never deletes what it did not write; give a new or empty --out"
+                f"{path} holds {', '.join(found)} but no config.yml of a `sb3-maddpg train` run (or a damaged one): "
+                "they are not a run's, and a run never deletes what it did not write; give a new or empty --out"
             )
-        if (path / MODEL).is_file():
-            if not overwrite:
+        if (path / MODEL).is_file() or (path / "best_model.zip").is_file():
+            if not self.overwrite:
                 raise RunFolderError(
-                    f"{path} holds a finished run (model.zip): use another --out, or --overwrite to replace it "
+                    f"{path} holds a finished run (its model): use another --out, or --overwrite to replace it "
                     "(the old run stays as it is until the new one has saved its model)"
                 )
-            stage = path / STAGE
             if _has_checkpoint(stage):
                 raise RunFolderError(
                     f"{path} holds an interrupted --overwrite run ({stage}): continue it with "
                     f"`sb3-maddpg train --resume {path}`, or delete {stage} to start over"
                 )
-            return cls(path, stage)
-        return cls(path, path)
-
-    @classmethod
-    def resumed(cls, out: str | Path) -> RunFolder:
-        """The folder of a run to resume: an interrupted overwrite's stage if it has a checkpoint, else ``out``.
-
-        :param out: the run's folder
-        """
-        path = check_out(out)
-        stage = path / STAGE
-        return cls(path, stage if _has_checkpoint(stage) else path)
+            return stage
+        if _has_checkpoint(path):
+            raise RunFolderError(
+                f"{path} holds a checkpoint of an unfinished run: continue it with `sb3-maddpg train --resume {path}`, "
+                f"or delete {path / CHECKPOINTS} to start over"
+            )
+        return path
 
     @contextlib.contextmanager
     def locked(self) -> Iterator[None]:
-        """Hold the folder's lock (creating the folder) while the block runs; a RunFolderError if another training holds it."""
+        """Hold the folder's lock (creating the folder) while the block runs, the rules checked again under it;
+        a RunFolderError if another training holds it, or changed the folder since :meth:`plan`."""
         self.out.mkdir(parents=True, exist_ok=True)
         fd = os.open(self.out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
         try:
@@ -124,8 +138,15 @@ class RunFolder:
                 raise RunFolderError(
                     f"another training (pid {holder}) is writing into {self.out}: wait for it to end, or use another --out"
                 ) from None
-            os.ftruncate(fd, 0)
-            os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+            os.pwrite(fd, f"{os.getpid()}\n".ljust(16).encode(), 0)
+            stage = self.out / STAGE
+            if (stage / MODEL).is_file() and not _has_checkpoint(stage):
+                self._promote(stage)  # an overwrite that was cut while it replaced the old run's files
+            if self.plan() != self.work:
+                raise RunFolderError(
+                    f"{self.out} changed while this training started (another run ended there): start it again"
+                )
+            self._found = {name for name in RUN_FILES if (self.work / name).exists()}  # an earlier run's files
             yield
         finally:
             os.close(fd)  # releases the lock
@@ -157,16 +178,27 @@ class RunFolder:
 
     def promote(self) -> None:
         """Replace the finished run in ``out`` by the one just finished in the stage (``model.zip`` last)."""
-        if self.work == self.out:
-            return
-        for name in (*RUN_FILES[1:], MODEL):
-            old, new = self.out / name, self.work / name
-            if new.is_dir() or old.is_dir():
-                shutil.rmtree(old, ignore_errors=True)
-                if new.exists():
+        if self.work != self.out:
+            self._promote(self.work)
+
+    def _promote(self, stage: Path) -> None:
+        # Ctrl-C and SIGTERM wait until the files are in place (a kill mid-way is finished by the next start).
+        blocked = {signal.SIGINT, signal.SIGTERM}
+        previous = signal.pthread_sigmask(signal.SIG_BLOCK, blocked)
+        try:
+            # The new run's files, listed before any moves: a replacement cut by a kill goes on from the list.
+            listing = stage / PROMOTING
+            if not listing.is_file():
+                write_text_atomic(listing, "\n".join(name for name in RUN_FILES if (stage / name).exists()))
+            new_files = set(listing.read_text().split())
+            for name in (*RUN_FILES[1:], MODEL):
+                old, new = self.out / name, stage / name
+                if name not in new_files:  # the old run's file that the new run did not write
+                    shutil.rmtree(old, ignore_errors=True) if old.is_dir() else old.unlink(missing_ok=True)
+                elif new.exists():  # else it was moved up before the cut
+                    if old.is_dir():
+                        shutil.rmtree(old)
                     os.replace(new, old)
-            elif new.exists():
-                os.replace(new, old)
-            elif name != MODEL:
-                old.unlink(missing_ok=True)  # the old run's file that the new run did not write
-        shutil.rmtree(self.work, ignore_errors=True)
+            shutil.rmtree(stage, ignore_errors=True)
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)

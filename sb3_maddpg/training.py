@@ -262,26 +262,25 @@ def _default(algo_class: type[BaseAlgorithm], name: str) -> Any:
     return inspect.signature(algo_class.__init__).parameters[name].default
 
 
-def _available_memory() -> int | None:
-    """Bytes of memory available to new allocations (Linux's MemAvailable), or None where unknown."""
+def _memory_limit() -> int | None:
+    """Bytes of memory and swap (Linux's MemTotal + SwapTotal): what one allocation can never exceed; None where unknown."""
     try:
-        for line in Path("/proc/meminfo").read_text().splitlines():
-            if line.startswith("MemAvailable:"):
-                return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    return None
+        sizes = dict(line.split(":", 1) for line in Path("/proc/meminfo").read_text().splitlines() if ":" in line)
+        return sum(int(sizes[key].split()[0]) * 1024 for key in ("MemTotal", "SwapTotal"))
+    except (OSError, ValueError, KeyError, IndexError):
+        return None
 
 
 def _check_buffer_memory(buffer_size: int, venv: VecEnv, where: str) -> None:
-    """Refuse a replay buffer that cannot fit in memory, before it is allocated (a MemoryError, or the
-    OOM killer, mid-run otherwise): float32 observations and next observations, actions and rewards."""
+    """Refuse a replay buffer larger than the machine's memory and swap, before SB3 allocates it (a
+    MemoryError otherwise): float32 observations and next observations, actions and rewards. (SB3's
+    buffer is mapped lazily: one within them is allocated, and only the rows a run fills cost memory.)"""
     per_transition = 4 * (2 * int(np.prod(venv.observation_space.shape)) + int(np.prod(venv.action_space.shape or (1,))) + 8)
-    needed, available = int(buffer_size) * per_transition, _available_memory()
-    if available is not None and needed > available:
+    needed, limit = int(buffer_size) * per_transition, _memory_limit()
+    if limit is not None and needed > limit:
         raise cfg.ConfigError(
             f"{where}: buffer_size {buffer_size} needs about {needed / 2**30:.1f} GiB for this network's observations, "
-            f"more than the {available / 2**30:.1f} GiB of memory available: lower buffer_size"
+            f"more than this machine's {limit / 2**30:.1f} GiB of memory and swap: lower buffer_size"
         )
 
 
@@ -372,7 +371,7 @@ def train(
     spec = algo_spec(algo)
     algo_class = spec.load_class()
     cfg.check_seed(seed)
-    folder = RunFolder.resumed(out_dir) if resume else RunFolder.new_run(out_dir, overwrite)
+    folder = RunFolder(out_dir, overwrite=overwrite, resume=resume)  # the folder's rules, checked before anything runs
     out = folder.work  # the run's folder, or its stage while it overwrites a finished run
     checkpoints = out / "checkpoint"
     checkpoint: Checkpoint | None = None
@@ -396,11 +395,6 @@ def train(
         config_file = Path(config_file) if config_file else default_config_file(algo)
         hyperparams, where = _hyperparams(config_file, config_key, net.scenario, algo_class, env_kwargs)
         n_timesteps = cfg.check_timesteps(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
-        if any(checkpoints.glob("step-*/manifest.json")):
-            raise CheckpointError(
-                f"{out} holds a checkpoint of an unfinished run: continue it with `sb3-maddpg train --resume {out}`, "
-                f"or delete {checkpoints} to start over"
-            )
     validation = hyperparams.get("validation")
     if validation is not None:
         validation = ValidationSettings.from_config(validation, where)
@@ -489,7 +483,7 @@ def resumable_run(out_dir: str | Path, **expected: Any) -> dict[str, Any]:
         :class:`~sb3_maddpg.checkpoint.CheckpointError` unless the run has them
     """
     out = Path(out_dir)
-    run = load_run_config(RunFolder.resumed(out).work / "model.zip")
+    run = load_run_config(RunFolder(out, resume=True).work / "model.zip")
     if run is None:
         raise CheckpointError(
             f"{out} has no config.yml of a `sb3-maddpg train` run: nothing to resume; "

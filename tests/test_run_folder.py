@@ -4,6 +4,7 @@ new one has saved its model, one training at a time per folder, and a damaged co
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -53,14 +54,19 @@ def test_the_current_folder_is_no_run_folder_and_nothing_there_is_deleted(
     assert _snapshot(work) == before and (work / "checkpoint" / "step-1").is_dir()
 
 
-def test_files_that_are_not_a_run_are_never_deleted(tmp_path: Path, conf: Path, capsys) -> None:
+@pytest.mark.parametrize("config", [None, "hyperparameters"])
+def test_files_that_are_not_a_run_are_never_deleted(tmp_path: Path, conf: Path, capsys, config: str | None) -> None:
     out = tmp_path / "mine"
     (out / "checkpoint" / "step-1").mkdir(parents=True)
     (out / "best_model.zip").write_text("mine")
+    if config:  # a config.yml that is no run's: the user's own hyperparameter file
+        (out / "config.yml").write_text(conf.read_text())
     before = _snapshot(out)
     assert _train_cli(conf, str(out)) == 2
     assert "no config.yml of a `sb3-maddpg train` run" in cli_error(capsys)
     assert _snapshot(out) == before
+    assert _train_cli(conf, "..") == 2
+    assert "a folder above this one" in cli_error(capsys)
     (tmp_path / "file").write_text("x")
     assert _train_cli(conf, str(tmp_path / "file")) == 2
     assert "is a file" in cli_error(capsys)
@@ -85,6 +91,32 @@ def test_a_finished_run_is_replaced_only_with_overwrite_and_only_once_the_new_mo
     replaced = yaml.safe_load((out / "config.yml").read_text())
     assert replaced["seed"] == 1 and not (out / ".next-run").exists()
     assert _snapshot(out)["model.zip"] != finished["model.zip"]
+
+
+def test_a_validated_best_model_counts_as_a_finished_run(tmp_path: Path, conf: Path, capsys) -> None:
+    out = tmp_path / "run"
+    assert _train_cli(conf, str(out)) == 0
+    (out / "model.zip").rename(out / "best_model.zip")  # a run killed without checkpoints keeps its best model
+    assert _train_cli(conf, str(out)) == 2
+    assert "holds a finished run" in cli_error(capsys)
+
+
+def test_an_overwrite_cut_while_it_replaced_the_files_is_finished_by_the_next_start(tmp_path: Path, conf: Path) -> None:
+    out, other = tmp_path / "run", tmp_path / "other"
+    assert _train_cli(conf, str(out)) == 0 and _train_cli(conf, str(other), "--seed", "1") == 0
+    new = _snapshot(other)
+    # The state a kill leaves in the middle of the replacement: the new run's files listed, its config
+    # already moved up, the old model still in place.
+    stage = out / ".next-run"
+    shutil.copytree(other, stage)
+    (stage / ".promoting").write_text("\n".join(p.name for p in stage.iterdir() if not p.name.startswith(".")))
+    os.replace(stage / "config.yml", out / "config.yml")
+    with RunFolder(out, overwrite=True).locked():
+        pass
+    assert {k: v for k, v in _snapshot(out).items() if not k.startswith("tensorboard")} == {
+        k: v for k, v in new.items() if not k.startswith("tensorboard")
+    }
+    assert not (out / ".next-run").exists()
 
 
 def test_an_interrupted_overwrite_keeps_the_finished_run_and_resumes_into_it(tmp_path: Path, conf: Path, capsys) -> None:
@@ -112,7 +144,7 @@ def test_an_interrupted_overwrite_keeps_the_finished_run_and_resumes_into_it(tmp
 def test_a_second_training_into_a_locked_folder_is_refused_naming_the_holder(tmp_path: Path, conf: Path) -> None:
     out = tmp_path / "run"
     cmd = [sys.executable, "-m", "sb3_maddpg.cli", "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "30"]
-    with RunFolder.new_run(out).locked():  # this process trains there
+    with RunFolder(out).locked():  # this process trains there
         second = subprocess.run([*cmd, "--out", str(out), "--no-progress"], capture_output=True, text=True, timeout=120)
     assert second.returncode == 2 and "Traceback" not in second.stderr
     assert f"another training (pid {os.getpid()}) is writing into {out}" in second.stderr

@@ -18,6 +18,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -90,11 +91,23 @@ def _capture_stderr_fd() -> Iterator[list[str]]:
             out.append(tmp.read().decode(errors="replace"))
 
 
-def _die_with_parent() -> None:
-    """In a SUMO child before it starts: have the kernel kill it when its parent dies, however the parent
-    dies (SIGKILL included), so that no SUMO is left listening on its port (Linux; elsewhere a no-op)."""
-    if sys.platform.startswith("linux"):
-        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+# prctl, resolved here: the child between fork and exec must not load libraries (other threads may hold locks).
+_PRCTL = ctypes.CDLL(None, use_errno=True).prctl if sys.platform.startswith("linux") else None
+
+
+def _dies_with(parent: int) -> Any:
+    """What a SUMO child runs before it starts: the kernel kills it when its parent dies, however the parent
+    dies (SIGKILL included), so that no SUMO is left listening on its port (Linux; None elsewhere). The
+    kernel means the parent *thread*: only children of the main thread get it, as threads may end early."""
+    if _PRCTL is None or threading.current_thread() is not threading.main_thread():
+        return None
+
+    def set_death_signal() -> None:
+        _PRCTL(PR_SET_PDEATHSIG, signal.SIGKILL)
+        if os.getppid() != parent:  # the parent died before prctl took effect
+            os._exit(1)
+
+    return set_death_signal
 
 
 class Simulation:
@@ -162,7 +175,7 @@ class Simulation:
         cmd = [sumo_binary("sumo-gui" if self.use_gui else "sumo"), *self.args, "--remote-port", str(port)]
         if self.use_gui:
             cmd += ["--start", "--quit-on-end"]
-        self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=self._stderr, preexec_fn=_die_with_parent)
+        self._proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=self._stderr, preexec_fn=_dies_with(os.getpid()))
         try:
             # SUMO opens its port a few tens of ms after its start: traci.init would sleep a whole
             # second before its first retry. Poll briefly instead, just as patiently overall (60 s).
@@ -209,14 +222,16 @@ class Simulation:
         if not self.running:
             return
         told_to_close = False
-        # Any error: after a Ctrl-C that reached SUMO too (one process group), traci's close reads what the cut
-        # exchange left in the socket (struct.error, KeyError, ...); the connection is gone, SUMO is reaped below.
-        with contextlib.suppress(Exception):
-            if self.backend == "libsumo":
+        if self.backend == "libsumo":
+            with contextlib.suppress(*SUMO_ERRORS, OSError):
                 self.api.close()
-            else:  # traci's close would wait for the subprocess without a time limit: wait here instead
+                told_to_close = True
+        else:  # traci's close would wait for the subprocess without a time limit: wait here instead
+            # Any error: after a Ctrl-C that reached SUMO too (one process group), traci's close reads what the
+            # cut exchange left in the socket (struct.error, KeyError, ...); the connection is gone, SUMO is reaped below.
+            with contextlib.suppress(Exception):
                 self.api.close(wait=False)
-            told_to_close = True
+                told_to_close = True
         self.api = None
         if self.backend == "libsumo":
             _active_libsumo = None

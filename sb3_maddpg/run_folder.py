@@ -85,7 +85,7 @@ class RunFolder:
     """
 
     def __init__(self, out: str | Path, overwrite: bool = False, resume: bool = False) -> None:
-        self.out = check_out(out)
+        self.out = Path(out).expanduser() if resume else check_out(out)  # a run resumes in its own folder, wherever
         self.overwrite = overwrite
         self.resume = resume
         self._created = not self.out.exists()

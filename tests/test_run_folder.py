@@ -119,7 +119,9 @@ def test_an_overwrite_cut_while_it_replaced_the_files_is_finished_by_the_next_st
     assert not (out / ".next-run").exists()
 
 
-def test_an_interrupted_overwrite_keeps_the_finished_run_and_resumes_into_it(tmp_path: Path, conf: Path, capsys) -> None:
+def test_an_interrupted_overwrite_keeps_the_finished_run_and_resumes_into_it(
+    tmp_path: Path, conf: Path, capsys, monkeypatch: pytest.MonkeyPatch
+) -> None:
     out = tmp_path / "run"
     assert _train_cli(conf, str(out)) == 0
     finished = _snapshot(out)
@@ -137,7 +139,8 @@ def test_an_interrupted_overwrite_keeps_the_finished_run_and_resumes_into_it(tmp
     assert _snapshot(out).items() >= finished.items()  # the finished run, untouched
     assert main(["evaluate", "--controller", str(out / "model.zip")]) == 0
     capsys.readouterr()
-    assert main(["train", "--resume", str(out), "--no-progress"]) == 0, capsys.readouterr().err
+    monkeypatch.chdir(out)  # a run resumes in its own folder, also as the current one
+    assert main(["train", "--resume", ".", "--no-progress"]) == 0, capsys.readouterr().err
     assert yaml.safe_load((out / "config.yml").read_text())["seed"] == 1 and not (out / ".next-run").exists()
 
 

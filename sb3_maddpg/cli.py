@@ -123,15 +123,16 @@ def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
 
 
 def cmd_train(args: argparse.Namespace, console: Console) -> None:
+    from sb3_maddpg.run_folder import STAGE, has_checkpoint
     from sb3_maddpg.training import resumable_run, train
 
-    network, files, settings = network_args(args)
+    network, _, settings = network_args(args)  # demand or lights without a network: the error below
     if args.algo is not None and not args.algo.strip():
         raise ValueError("--algo is empty: give maddpg, dqn, idqn or ddpg (or leave it out for maddpg)")
     if args.resume:
         if args.out and Path(args.out).resolve() != Path(args.resume).resolve():
             raise ValueError(f"--resume {args.resume} is the run's folder: leave out --out {args.out}")
-        if files or settings or args.net_file or args.sumocfg or args.route_file or args.tls:
+        if settings or args.net_file or args.sumocfg or args.route_file or args.tls:
             raise ValueError(
                 f"--resume plays the network and env settings of {args.resume}/config.yml: leave out the network options"
             )
@@ -162,7 +163,7 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
             verbose=args.verbose,
         )
     except KeyboardInterrupt:
-        if any(Path(out).glob("checkpoint/step-*/manifest.json")) or any(Path(out).glob(".*/checkpoint/*/manifest.json")):
+        if has_checkpoint(Path(out)) or has_checkpoint(Path(out) / STAGE):
             console.print(f"continue from the last checkpoint: sb3-maddpg train --resume {out}", soft_wrap=True)
         raise
     console.print(f"saved {model} (config.yml, learning_curve.csv and tensorboard/ beside it)", soft_wrap=True)

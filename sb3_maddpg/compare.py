@@ -224,8 +224,9 @@ def read_settings(out_dir: str | Path) -> dict[str, Any] | None:
     return _read_mapping(path, "the settings of a comparison", "restore it, or use another --out")
 
 
-def folder_network(out_dir: str | Path) -> Network:
-    """The network of the comparison in a folder (to resume it without naming it again), its files checked.
+def folder_network(out_dir: str | Path) -> tuple[Network, dict[str, Any]]:
+    """The network of the comparison in a folder (to resume it without naming it again), its files
+    checked, and the comparison's settings (compare.json).
 
     :param out_dir: the comparison's folder
     """
@@ -236,8 +237,13 @@ def folder_network(out_dir: str | Path) -> Network:
             "--net-file/--route-file or --sumocfg"
         )
     if settings.get("network") is not None:
-        return Network.from_record(settings["network"], str(Path(out_dir) / COMPARE_JSON))
-    return Network.of(settings.get("scenario"))
+        return Network.from_record(settings["network"], str(Path(out_dir) / COMPARE_JSON)), settings
+    return Network.of(settings.get("scenario")), settings
+
+
+def _record_name(record: Any) -> str:
+    """A network record's name, for messages (a damaged record has none)."""
+    return record.get("name") if isinstance(record, Mapping) else "a damaged record"
 
 
 def _check_resumable(layout: Layout, settings: Mapping[str, Any]) -> None:
@@ -250,7 +256,7 @@ def _check_resumable(layout: Layout, settings: Mapping[str, Any]) -> None:
     changed = [f"{k}: {previous.get(k)!r} there, {settings[k]!r} now" for k in keys if previous.get(k) != settings[k]]
     if "network" in previous and Network.digests(previous["network"]) != Network.digests(settings["network"]):
         changed.append(
-            f"the network: {previous['network'].get('name')!r} there (other files or lights), {settings['scenario']!r} now"
+            f"the network: {_record_name(previous['network'])!r} there (other files or lights), {settings['scenario']!r} now"
         )
     if changed:
         raise cfg.ConfigError(
@@ -277,9 +283,9 @@ def _check_trained_settings(layout: Layout, settings: Mapping[str, Any]) -> None
                 continue
             recorded = run.get("network")
             if recorded is not None and Network.digests(recorded) != Network.digests(settings["network"]):
-                name = recorded.get("name") if isinstance(recorded, dict) else "a damaged record"
                 raise cfg.ConfigError(
-                    f"{layout.run_dir(algo, seed)} was trained on another network, demand or lights ({name!r}, not "
+                    f"{layout.run_dir(algo, seed)} was trained on another network, demand or lights "
+                    f"({_record_name(recorded)!r}, not "
                     f"{settings['scenario']!r}): move that run away (compare retrains it) or use another --out"
                 )
             own = run["hyperparams"].get("env_kwargs", {})
@@ -567,7 +573,7 @@ def compare(
     :param console: where the progress bar is drawn (default: rich's)
     """
     if network is None:  # resume: what is not given is the comparison's
-        network, previous = folder_network(out_dir), read_settings(out_dir) or {}
+        network, previous = folder_network(out_dir)
         env_kwargs = previous.get("env_overrides") if env_kwargs is None else env_kwargs
         controllers = previous.get("controllers") if controllers is None else controllers
         seeds = previous.get("seeds") if seeds is None else seeds

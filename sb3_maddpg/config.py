@@ -62,8 +62,9 @@ def check_timesteps(value: Any, what: str = "--timesteps") -> int:
     :param value: the budget (network decisions)
     :param what: its name, for the message
     """
-    if _whole(value) is None or not 1 <= _whole(value) <= MAX_TIMESTEPS:
-        raise ConfigError(f"{what} must be a whole number of network decisions from 1 to {MAX_TIMESTEPS:.0e}, got {value!r}")
+    problem = _count(1, MAX_TIMESTEPS)(value)
+    if problem:
+        raise ConfigError(f"{what} must be {problem} (network decisions), got {value!r}")
     return _whole(value)
 
 

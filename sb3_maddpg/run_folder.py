@@ -41,7 +41,11 @@ class RunFolderError(ConfigError):
     """A run folder that a training must not write into."""
 
 
-def _has_checkpoint(folder: Path) -> bool:
+def has_checkpoint(folder: Path) -> bool:
+    """Whether a run's (or a stage's) folder holds a complete checkpoint to resume.
+
+    :param folder: the folder
+    """
     return any((folder / CHECKPOINTS).glob("step-*/manifest.json"))
 
 
@@ -96,7 +100,7 @@ class RunFolder:
         """Where this training may write, after the rules; a RunFolderError where it may not."""
         path, stage = self.out, self.out / STAGE
         if self.resume:  # an interrupted overwrite goes on in its stage while the finished run is there
-            return stage if _has_checkpoint(stage) and (path / MODEL).is_file() else path
+            return stage if has_checkpoint(stage) and (path / MODEL).is_file() else path
         found = [name for name in RUN_FILES if (path / name).exists()]
         if found and not _is_run(path):
             raise RunFolderError(
@@ -109,13 +113,13 @@ class RunFolder:
                     f"{path} holds a finished run (its model): use another --out, or --overwrite to replace it "
                     "(the old run stays as it is until the new one has saved its model)"
                 )
-            if _has_checkpoint(stage):
+            if has_checkpoint(stage):
                 raise RunFolderError(
                     f"{path} holds an interrupted --overwrite run ({stage}): continue it with "
                     f"`sb3-maddpg train --resume {path}`, or delete {stage} to start over"
                 )
             return stage
-        if _has_checkpoint(path):
+        if has_checkpoint(path):
             raise RunFolderError(
                 f"{path} holds a checkpoint of an unfinished run: continue it with `sb3-maddpg train --resume {path}`, "
                 f"or delete {path / CHECKPOINTS} to start over"
@@ -140,7 +144,7 @@ class RunFolder:
                 ) from None
             os.pwrite(fd, f"{os.getpid()}\n".ljust(16).encode(), 0)
             stage = self.out / STAGE
-            if (stage / MODEL).is_file() and not _has_checkpoint(stage):
+            if (stage / MODEL).is_file() and not has_checkpoint(stage):
                 self._promote(stage)  # an overwrite that was cut while it replaced the old run's files
             if self.plan() != self.work:
                 raise RunFolderError(

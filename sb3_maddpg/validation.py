@@ -46,7 +46,6 @@ from sb3_maddpg.run_folder import VALIDATION_TEMP
 BEST_MODEL = "best_model.zip"
 CSV = "validation.csv"
 FILES = (CSV, BEST_MODEL)  # what a run keeps in its checkpoints
-TEMP_PREFIX = VALIDATION_TEMP  # candidates being validated, inside the run's folder
 FIELDS = ("seeds", "start", "every")
 
 
@@ -178,7 +177,7 @@ class ValidationCallback(BaseCallback):
         generators = random_state(self.model)
         try:
             # Saved beside a copy of config.yml, the candidate loads as `evaluate` loads any trained model.
-            with tempfile.TemporaryDirectory(prefix=TEMP_PREFIX, dir=self.out_dir) as tmp:
+            with tempfile.TemporaryDirectory(prefix=VALIDATION_TEMP, dir=self.out_dir) as tmp:
                 candidate = Path(tmp) / "model.zip"
                 self.model.save(candidate)
                 shutil.copyfile(self.out_dir / "config.yml", Path(tmp) / "config.yml")

@@ -73,8 +73,7 @@ def load_model(path: str | Path, env: Any) -> Any:
     :param env: the joint env it will control; its spaces must match the model's
     """
     path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"controller {str(path)!r} is neither fixed, max-pressure, random nor an existing model file")
+    check_controller_file(path)
     check_model_file(path)
     run = load_run_config(path)
     if run is None and not _is_maddpg(path):
@@ -83,6 +82,15 @@ def load_model(path: str | Path, env: Any) -> Any:
             "keep the config.yml that `sb3-maddpg train` wrote next to it"
         )
     return algo_spec(run["algo"] if run else "maddpg").predictor(path, env)
+
+
+def check_controller_file(path: str | Path) -> None:
+    """Raise a FileNotFoundError unless a controller that names no rule-based controller is an existing file.
+
+    :param path: the controller as given
+    """
+    if not Path(path).is_file():
+        raise FileNotFoundError(f"controller {str(path)!r} is neither fixed, max-pressure, random nor an existing model file")
 
 
 def check_model_file(path: Path) -> None:

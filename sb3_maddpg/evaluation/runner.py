@@ -70,10 +70,9 @@ def _network(controller: str | Predictor, scenario: str | Network | None, files:
     if scenario is not None or files.get("net_file") or files.get("sumocfg"):
         return Network.of(scenario, **files)
     if isinstance(controller, str) and not is_pretrained(controller) and controller not in CONTROLLERS:
-        from sb3_maddpg.evaluation.models import model_network
+        from sb3_maddpg.evaluation.models import check_controller_file, model_network
 
-        if not Path(controller).is_file():
-            raise FileNotFoundError(f"controller {controller!r} is neither a rule-based controller nor an existing model file")
+        check_controller_file(controller)
         network = model_network(controller, files.get("route_file"), files.get("tls_ids"))
         if network is not None:
             return network

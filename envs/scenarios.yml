@@ -11,7 +11,7 @@ tiny:
   routes: [routes.rou.xml]
   begin: 0
   end: 300
-  preset: paper
+  preset: resco
 
 paper-standin:
   description: generated stand-in for the paper's Montgomery County network (PM peak + recovery)

@@ -21,9 +21,8 @@ import zipfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-import gymnasium as gym
 import numpy as np
 import torch as th
 from stable_baselines3.common.base_class import BaseAlgorithm
@@ -31,64 +30,18 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.save_util import load_from_pkl, save_to_pkl
 from stable_baselines3.common.vec_env import VecEnv
 
+from sb3_maddpg.common.checks import ConfigError
 from sb3_maddpg.common.utils import copy_atomic, write_atomic, write_json_atomic
-from sb3_maddpg.config import ConfigError
+from sb3_maddpg.common.wrappers import SEED_STATE
 from sb3_maddpg.divergence import check_finite
-
-if TYPE_CHECKING:
-    from sb3_maddpg.training import LearningCurveCallback
+from sb3_maddpg.learning_curve import LearningCurveCallback
 
 MANIFEST = "manifest.json"
 FILES = ("model.zip", "replay_buffer.pkl", "state.pkl", "learning_curve.csv")
-SEED_STATE = "episode_seeds_state"
 
 
 class CheckpointError(ConfigError):
     """A run folder that cannot be resumed: no checkpoint, a corrupt one, or settings that differ from the run's."""
-
-
-class EpisodeSeeds(gym.Wrapper):
-    """Draws every episode's SUMO seed itself, as the traffic env does, so that a checkpoint can save the seed stream.
-
-    ``reset(seed=s)`` seeds the stream with ``s`` and plays seed ``s``; a reset without a seed plays
-    the next seed of the stream. After :meth:`restore_episode_seeds`, the next reset without a seed
-    replays the saved episode from its start, and later episodes continue the saved stream.
-
-    :param env: the joint traffic env (or a wrapper of it)
-    :param sumo_seed: the env's fixed SUMO seed, if it has one: episodes reset without a seed keep it
-    """
-
-    def __init__(self, env: gym.Env, sumo_seed: int | None = None) -> None:
-        super().__init__(env)
-        self.sumo_seed = sumo_seed
-        self._rng = np.random.default_rng(sumo_seed)
-        self._episode_seed: int | None = None
-        self._replay = False
-
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
-        if seed is not None:
-            self._rng = np.random.default_rng(seed)
-        elif self._replay:
-            seed = self._episode_seed
-        elif self.sumo_seed is None:
-            seed = int(self._rng.integers(2**31 - 1))
-        self._replay = False
-        self._episode_seed = seed
-        return self.env.reset(seed=seed, options=options)
-
-    @property
-    def episode_seeds_state(self) -> dict[str, Any]:
-        """The running episode's seed and the stream's state."""
-        return {"episode_seed": self._episode_seed, "rng": self._rng.bit_generator.state}
-
-    def restore_episode_seeds(self, state: dict[str, Any]) -> None:
-        """Replay the saved episode at the next reset, then continue the saved stream.
-
-        :param state: an :attr:`episode_seeds_state`
-        """
-        self._episode_seed = state["episode_seed"]
-        self._rng.bit_generator.state = state["rng"]
-        self._replay = True
 
 
 def random_state(model: BaseAlgorithm) -> dict[str, Any]:
@@ -155,12 +108,13 @@ def save_checkpoint(
         env_seeds = venv.get_attr(SEED_STATE)
     except AttributeError:  # the shared baselines: SuperSuit's envs keep their seed streams to themselves
         env_seeds = None
+    get_sub_policies = getattr(model, "get_sub_policies", None)  # MADDPG's; other algorithms have none
     state = {
         **curve_state,
         "random": random_state(model),
         "env_seeds": env_seeds,
         # MADDPG's sub-policies of the running episodes (eq. 7); resuming redraws them otherwise.
-        "sub_policies": getattr(model, "_sub_policies", None),
+        "sub_policies": get_sub_policies() if get_sub_policies is not None else None,
     }
     write_atomic(folder / "model.zip", model.save)
     write_atomic(folder / "replay_buffer.pkl", model.save_replay_buffer)
@@ -304,7 +258,7 @@ def latest_checkpoint(root: Path) -> Checkpoint | None:
     return Checkpoint(folder, step, episodes, _load(folder / "state.pkl", load_from_pkl), extras)
 
 
-class CheckpointCallback(BaseCallback):
+class ResumableCheckpointCallback(BaseCallback):
     """Saves a resumable checkpoint (see :mod:`sb3_maddpg.checkpoint`) every ``every`` network decisions.
 
     Unlike SB3's ``CheckpointCallback``, which saves in ``_on_step`` (before the step's transition
@@ -362,7 +316,7 @@ class RestoreRandomState(BaseCallback):
     def _on_training_start(self) -> None:
         set_random_state(self.model, self.state["random"])
         if self.state["sub_policies"] is not None:
-            self.model._sub_policies = self.state["sub_policies"].copy()
+            self.model.set_sub_policies(self.state["sub_policies"].copy())
 
     def _on_step(self) -> bool:
         return True

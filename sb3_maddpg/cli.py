@@ -27,6 +27,13 @@ METRIC_ROWS = (
     ("waiting_mean", "average waiting time", "s"),
     ("queue_mean", "average queue", "veh/lane"),
     ("teleports", "teleports", ""),
+    ("co2_g_per_veh", "CO2", "g/veh"),
+    ("fuel_ml_per_veh", "fuel", "ml/veh"),
+    ("nox_mg_per_veh", "NOx", "mg/veh"),
+)
+DESCRIPTION = (
+    "MADDPG for network-wide traffic signal control in SUMO: list the scenarios, evaluate a controller, "
+    "train a learner, compare them on one budget, or import an OpenStreetMap extract."
 )
 
 
@@ -37,15 +44,15 @@ def _fmt(value: Any) -> str:
 
 
 def cmd_scenarios(args: argparse.Namespace, console: Console) -> None:
-    from sb3_maddpg.envs import catalogue, make_parallel_env
+    from sb3_maddpg.envs import catalogue
+    from sb3_maddpg.envs.signal_summary import green_phases
 
     table = Table(title="sb3-maddpg scenarios")
     for col in ("scenario", "agents", "phases per agent", "window (s)", "preset"):
         table.add_column(col)
     for name, sc in catalogue().items():
-        env = make_parallel_env(name)
-        phases = " ".join(str(s.n_phases) for s in env.signals)
-        table.add_row(name, str(len(env.signals)), phases, f"{sc.begin}-{sc.end}", sc.preset)
+        phases = green_phases(name)
+        table.add_row(name, str(len(phases)), " ".join(map(str, phases)), f"{sc.begin}-{sc.end}", sc.preset)
     console.print(table)
 
 
@@ -109,22 +116,32 @@ def cmd_evaluate(args: argparse.Namespace, console: Console) -> None:
     network, files, settings = network_args(args)
     if args.backend is not None:
         settings["backend"] = args.backend
-    result = evaluate(args.controller, network, seed=args.seed, env_kwargs={**files, **settings})
+    if args.video_every is not None and args.video is None:
+        raise ValueError("--video-every needs --video FILE (.mp4 or .gif) to record into")
+    recording = {"per_light": args.per_light, "video": args.video, "video_every": args.video_every}
+    result = evaluate(args.controller, network, seed=args.seed, env_kwargs={**files, **settings}, **recording)
     console.print(f"{result['controller']} on {result['scenario']}, seed {result['seed']}", soft_wrap=True)
     table = Table()
     table.add_column("metric")
     table.add_column("value", justify="right")
     table.add_column("unit")
     for key, label, unit in METRIC_ROWS:
-        table.add_row(label, _fmt(result[key]), unit)
+        if key in result:
+            table.add_row(label, _fmt(result[key]), unit)
     console.print(table)
+    if args.per_light:
+        from sb3_maddpg.evaluation.per_light import per_light_table
+
+        console.print(per_light_table(result["per_light"]), soft_wrap=True, markup=False, highlight=False)
+    if args.video:
+        console.print(f"wrote {args.video}", soft_wrap=True)
     if args.json:
         console.print(f"wrote {write_json_atomic(args.json, result)}")
 
 
 def cmd_train(args: argparse.Namespace, console: Console) -> None:
     from sb3_maddpg.run_folder import STAGE, has_checkpoint
-    from sb3_maddpg.training import resumable_run, train
+    from sb3_maddpg.training import train
 
     network, _, settings = network_args(args)  # demand or lights without a network: the error below
     if args.algo is not None and not args.algo.strip():
@@ -136,42 +153,46 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
             raise ValueError(
                 f"--resume plays the network and env settings of {args.resume}/config.yml: leave out the network options"
             )
-        run, out = resumable_run(args.resume), args.resume
-        algo, target = args.algo or run["algo"], args.scenario
-        seed = run["seed"] if args.seed is None else args.seed
+        target, out = args.scenario, args.resume  # train reads the run's config.yml: its algorithm, seed and network
     elif network is None or args.out is None:
         raise ValueError(
             "give --scenario NAME (or --net-file F --route-file F, or --sumocfg F) and --out FOLDER, "
             "or --resume FOLDER to continue an interrupted run"
         )
     else:
-        algo, target, seed, out = args.algo or "maddpg", network, args.seed or 0, args.out
+        target, out = network, args.out
     try:
         model = train(
-            algo,
+            args.algo,
             target,
             out,
             env_kwargs=settings or None,
             config_file=args.config,
             config_key=args.config_key,
             timesteps=args.timesteps,
-            seed=seed,
+            seed=args.seed,
             checkpoint_every=args.checkpoint_every,
             resume=bool(args.resume),
             overwrite=args.overwrite,
             progress_bar=not args.no_progress,
             verbose=args.verbose,
+            announce=lambda line: console.print(line, soft_wrap=True, markup=False, highlight=False),
         )
     except KeyboardInterrupt:
         if has_checkpoint(Path(out)) or has_checkpoint(Path(out) / STAGE):
             console.print(f"continue from the last checkpoint: sb3-maddpg train --resume {out}", soft_wrap=True)
         raise
-    console.print(f"saved {model} (config.yml, learning_curve.csv and tensorboard/ beside it)", soft_wrap=True)
-    console.print(f"evaluate it (on the network it trained on): sb3-maddpg evaluate --controller {model}", soft_wrap=True)
+    console.print(f"saved {model} (config.yml, learning_curve.csv, monitor.csv and tensorboard/ beside it)", soft_wrap=True)
+    best = model.with_name("best_model.zip")
+    if best.is_file():
+        hint = f"evaluate the validated best policy: sb3-maddpg evaluate --controller {best} (the final one: {model})"
+    else:
+        hint = f"evaluate it (on the network it trained on): sb3-maddpg evaluate --controller {model}"
+    console.print(hint, soft_wrap=True, markup=False, highlight=False)
 
 
 def cmd_compare(args: argparse.Namespace, console: Console) -> None:
-    from sb3_maddpg.compare import METRICS, compare, format_cell
+    from sb3_maddpg.compare import EMISSION_METRICS, METRICS, compare, format_cell
 
     network, files, settings = network_args(args)
     if files:
@@ -185,20 +206,22 @@ def cmd_compare(args: argparse.Namespace, console: Console) -> None:
             seeds=args.seeds,
             timesteps=args.timesteps,
             load_best=args.load_best,
+            retrain_mismatched=args.retrain_mismatched,
             progress=not args.no_progress,
         )
     except KeyboardInterrupt:
         console.print(f"run the same command again to resume: what finished is kept in {args.out}", soft_wrap=True)
         raise
     settings = result["settings"]
+    metrics = (*METRICS, *EMISSION_METRICS)  # the emissions after the other measures, as in results.md
     table = Table(title=f"{settings['scenario']}: mean ± std over seeds {', '.join(map(str, settings['seeds']))}")
-    for col in ("controller", *(title for _, _, title, _ in METRICS), "status"):
+    for col in ("controller", *(title for _, _, title, _ in metrics), "status"):
         table.add_column(col, justify="left" if col in ("controller", "status") else "right")
     for row in result["rows"]:
-        cells = [format_cell(row, prefix, fmt) for _, prefix, _, fmt in METRICS]
+        cells = [format_cell(row, prefix, fmt) for _, prefix, _, fmt in metrics]
         table.add_row(row["controller"], *cells, row["status"])
     console.print(table)
-    console.print(f"wrote {', '.join(p.name for p in result['files'].values())} in {args.out}")
+    console.print(f"wrote {', '.join(p.name for p in result['files'].values())} in {args.out}", soft_wrap=True)
 
 
 def cmd_import_osm(args: argparse.Namespace, console: Console) -> None:
@@ -225,7 +248,7 @@ def _terminate(signum: int, frame: Any) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``sb3-maddpg``."""
-    parser = argparse.ArgumentParser(prog="sb3-maddpg", description=__doc__)
+    parser = argparse.ArgumentParser(prog="sb3-maddpg", description=DESCRIPTION)
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("scenarios", help="list the scenario catalogue").set_defaults(func=cmd_scenarios)
 
@@ -240,6 +263,15 @@ def build_parser() -> argparse.ArgumentParser:
     )
     ev.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
     ev.add_argument("--json", help="also write the metrics and the per-minute series to this JSON file")
+    ev.add_argument(
+        "--per-light",
+        action="store_true",
+        help="also report delay, queue and throughput per light and approach (worst first; in the JSON as per_light)",
+    )
+    ev.add_argument("--video", metavar="FILE", help="record the episode into FILE (.mp4 or .gif), the network seen from above")
+    ev.add_argument(
+        "--video-every", type=int, metavar="S", help="simulation seconds between the video's frames (default: every decision)"
+    )
     ev.set_defaults(func=cmd_evaluate)
 
     tr = sub.add_parser("train", help="train a learner on a network and save it (or resume an interrupted training)")
@@ -300,6 +332,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--load-best",
         action="store_true",
         help="evaluate the best_model.zip of learners whose config validates on held-out seeds (default: the final model.zip)",
+    )
+    cp.add_argument(
+        "--retrain-mismatched",
+        action="store_true",
+        help="train again the runs found in the folder whose budget, hyperparameters, env settings, seed or network "
+        "differ from the comparison's (each replaced as train --overwrite does; default: refuse them, naming what differs)",
     )
     cp.add_argument("--no-progress", action="store_true", help="no progress bars")
     cp.set_defaults(func=cmd_compare)

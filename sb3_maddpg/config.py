@@ -4,7 +4,8 @@ Top-level keys are scenario names or gymnasium ids (``cologne8`` or ``sb3_maddpg
 plus ``default``, whose values every scenario starts from. Each entry holds the algorithm's
 constructor arguments and rl-zoo's special keys: ``n_timesteps``, ``policy``, ``policy_kwargs``
 (a Python expression in a string, as rl-zoo writes it), ``env_kwargs`` and ``n_envs``, and our
-``validation`` (model selection on held-out seeds, :mod:`sb3_maddpg.validation`). A learning
+``validation`` (model selection on held-out seeds: :class:`ValidationSettings`, run by
+:mod:`sb3_maddpg.validation`). A learning
 rate may be ``lin_<value>`` (linear decay to 0, as in rl-zoo). Unknown keys are an error that
 names them and the closest valid key.
 """
@@ -12,17 +13,24 @@ names them and the closest valid key.
 from __future__ import annotations
 
 import copy
-import difflib
 import inspect
 import math
-import re
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import torch as th
 import yaml
 from stable_baselines3.common.utils import LinearSchedule
+
+# MAX_SEED and check_seed (with ConfigError and did_you_mean) stay importable from here, as before.
+from sb3_maddpg.common.checks import MAX_SEED, ConfigError, check_seed, count, did_you_mean, float_hint, number, whole  # noqa: F401
+from sb3_maddpg.envs.network import NETWORK_KEYS
+from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
+from sb3_maddpg.maddpg.settings import FLAT_SETTINGS, ActorUpdate, CriticUpdate, Exploration, settings_of
+
+SETTINGS_GROUPS = (Exploration, ActorUpdate, CriticUpdate)  # MADDPG's grouped settings, checked before a run starts
 
 SPECIAL_KEYS = {
     "n_timesteps": int,
@@ -37,23 +45,7 @@ COUNT_KEYS = ("n_timesteps", "n_envs")  # rl-zoo writes them as floats too (`!!f
 RESERVED = {"env", "seed", "tensorboard_log", "verbose", "device", "_init_setup_model"}
 
 
-class ConfigError(ValueError):
-    """A hyperparameter file or entry that cannot be used."""
-
-
 MAX_TIMESTEPS = 10**12  # far beyond any run; past it SB3's schedules lose their precision
-MAX_SEED = 2**31 - 1  # SUMO's --seed is a 32-bit signed int
-
-
-def check_seed(seed: Any, what: str = "--seed") -> int:
-    """A seed as a whole number in [0, MAX_SEED]; a ConfigError otherwise.
-
-    :param seed: the seed
-    :param what: its name, for the message
-    """
-    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed <= MAX_SEED:
-        raise ConfigError(f"{what} must be a whole number from 0 to {MAX_SEED}, got {seed!r}")
-    return seed
 
 
 def check_timesteps(value: Any, what: str = "--timesteps") -> int:
@@ -62,10 +54,10 @@ def check_timesteps(value: Any, what: str = "--timesteps") -> int:
     :param value: the budget (network decisions)
     :param what: its name, for the message
     """
-    problem = _count(1, MAX_TIMESTEPS)(value)
+    problem = count(1, MAX_TIMESTEPS)(value)
     if problem:
         raise ConfigError(f"{what} must be {problem} (network decisions), got {value!r}")
-    return _whole(value)
+    return whole(value)
 
 
 def allowed_keys(algo_class: type) -> set[str]:
@@ -98,15 +90,50 @@ def load_file(path: str | Path) -> dict[str, Any]:
     return data
 
 
-def did_you_mean(name: str, choices: Iterable[str], otherwise: str = "") -> str:
-    """A message's hint for a misspelled name: ``"; did you mean 'x'?"`` with the closest choice, else ``otherwise``.
+VALIDATION_FIELDS = ("seeds", "start", "every")  # the keys of a `validation` entry
 
-    :param name: the name given
-    :param choices: the valid names
-    :param otherwise: the hint when no choice is close
+
+@dataclass(frozen=True)
+class ValidationSettings:
+    """When and on which traffic to validate (the ``validation`` entry of a hyperparameter file).
+
+    :param seeds: SUMO seeds of the validation episodes (one episode each)
+    :param start: network decisions before the first validation
+    :param every: network decisions between validations (validations wait for an episode's end)
     """
-    close = difflib.get_close_matches(name, sorted(choices), n=1)
-    return f"; did you mean {close[0]!r}?" if close else otherwise
+
+    seeds: tuple[int, ...]
+    start: int = 0
+    every: int = 1
+
+    @classmethod
+    def from_config(cls, value: Mapping[str, Any], where: str) -> ValidationSettings:
+        """Check and read a ``validation`` entry; a ConfigError names what is wrong.
+
+        :param value: the entry (``seeds``, optional ``start`` and ``every``)
+        :param where: the file and key, for the message
+        """
+        if not isinstance(value, Mapping):
+            raise ConfigError(f"{where}: validation must be a dictionary with seeds (and start, every), got {value!r}")
+        for key in value:
+            if key not in VALIDATION_FIELDS:
+                hint = did_you_mean(str(key), VALIDATION_FIELDS, f"; use {', '.join(VALIDATION_FIELDS)}")
+                raise ConfigError(f"{where}: unknown key {key!r} in validation{hint}")
+        seeds = value.get("seeds")
+        if not isinstance(seeds, list) or not seeds or not all(_is_count(s) for s in seeds):
+            raise ConfigError(f"{where}: validation.seeds must be a list of integer SUMO seeds >= 0, got {seeds!r}")
+        if len(set(seeds)) != len(seeds):
+            raise ConfigError(f"{where}: validation.seeds repeats a seed: {seeds!r}; list each seed once")
+        start, every = value.get("start", 0), value.get("every", 1)
+        if not _is_count(start):
+            raise ConfigError(f"{where}: validation.start must be an integer >= 0 (network decisions), got {start!r}")
+        if not _is_count(every) or every < 1:
+            raise ConfigError(f"{where}: validation.every must be an integer >= 1 (network decisions), got {every!r}")
+        return cls(tuple(int(s) for s in seeds), int(start), int(every))
+
+
+def _is_count(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
 
 
 def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
@@ -119,6 +146,9 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
     valid = allowed_keys(algo_class)
     for key, value in entry.items():
         if key not in valid:
+            if key in FLAT_SETTINGS and FLAT_SETTINGS[key][0].group in valid:  # a 0.1.0 config's flat MADDPG key
+                group, field = FLAT_SETTINGS[key][0].group, FLAT_SETTINGS[key][1]
+                raise ConfigError(f"{where}: {key} is now {group}.{field}: write `{group}: {{{field}: {value!r}}}`")
             raise ConfigError(f"{where}: unknown key {key!r} for {algo_class.__name__}{did_you_mean(key, valid)}")
         expected = SPECIAL_KEYS.get(key)
         if key in COUNT_KEYS and isinstance(value, float) and value.is_integer():
@@ -127,8 +157,6 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
             names = " or ".join(t.__name__ for t in (expected if isinstance(expected, tuple) else (expected,)))
             raise ConfigError(f"{where}: {key} must be {names}, got {value!r}")
         if key == "validation":
-            from sb3_maddpg.validation import ValidationSettings
-
             ValidationSettings.from_config(value, where)
 
 
@@ -172,20 +200,9 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
     return merged
 
 
-def _number(value: Any) -> float | None:
-    """A real number's value (bool is none), else None."""
-    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
-
-
-def _whole(value: Any) -> int | None:
-    """A whole number's value (rl-zoo writes counts as floats too: ``1e6``), else None."""
-    number = _number(value)
-    return int(number) if number is not None and math.isfinite(number) and number.is_integer() else None
-
-
 def _in_range(low: float, high: float, low_open: bool = False) -> Callable[[Any], str | None]:
     def check(value: Any) -> str | None:
-        x = _number(value)
+        x = number(value)
         ok = x is not None and (low < x if low_open else low <= x) and x <= high
         return None if ok else f"a number in {'(' if low_open else '['}{low:g}, {high:g}]"
 
@@ -193,46 +210,29 @@ def _in_range(low: float, high: float, low_open: bool = False) -> Callable[[Any]
 
 
 def _positive(value: Any) -> str | None:
-    x = _number(value)
-    return None if x is not None and math.isfinite(x) and x > 0 else "a finite number > 0" + _float_hint(value)
-
-
-def _float_hint(value: Any) -> str:
-    """YAML 1.1 reads ``1e-3`` (an exponent without a dot) as text: say how to write the number."""
-    if isinstance(value, str) and re.fullmatch(r"[+-]?\d+[eE][+-]?\d+", value.strip()):
-        return f" (YAML reads {value} as text: write {value.replace('e', '.0e', 1)} or !!float {value})"
-    return ""
-
-
-def _count(minimum: int, maximum: float = math.inf) -> Callable[[Any], str | None]:
-    def check(value: Any) -> str | None:
-        x = _whole(value)
-        ok = x is not None and minimum <= x <= maximum
-        bound = f" and <= {maximum:.0e}" if maximum < math.inf else ""
-        return None if ok else f"a whole number >= {minimum}{bound}{_float_hint(value)}"
-
-    return check
+    x = number(value)
+    return None if x is not None and math.isfinite(x) and x > 0 else "a finite number > 0" + float_hint(value)
 
 
 def _learning_rate(value: Any) -> str | None:
     if isinstance(value, str):
-        number = value.removeprefix("lin_")
+        rate = value.removeprefix("lin_")
         try:
-            ok = value.startswith("lin_") and math.isfinite(float(number)) and float(number) > 0
+            ok = value.startswith("lin_") and math.isfinite(float(rate)) and float(rate) > 0
         except ValueError:
             ok = False
-        return None if ok else "a number > 0 or lin_<number > 0> (a linear decay to 0)" + _float_hint(value)
+        return None if ok else "a number > 0 or lin_<number > 0> (a linear decay to 0)" + float_hint(value)
     return _positive(value)
 
 
 def _train_freq(value: Any) -> str | None:
     if isinstance(value, (list, tuple)) and len(value) == 2 and value[1] in ("step", "episode"):
         value = value[0]
-    return _count(1)(value) and "a whole number >= 1, or [N, 'step' | 'episode']"
+    return count(1)(value) and "a whole number >= 1, or [N, 'step' | 'episode']"
 
 
 def _gradient_steps(value: Any) -> str | None:
-    return None if _whole(value) == -1 else _count(1)(value) and "a whole number >= 1, or -1 (as many as decisions)"
+    return None if whole(value) == -1 else count(1)(value) and "a whole number >= 1, or -1 (as many as decisions)"
 
 
 OBJECT_KEYS = ("action_noise", "replay_buffer_class")  # constructor arguments that only Python can give
@@ -245,25 +245,25 @@ VALUE_CHECKS: dict[str, Callable[[Any], str | None]] = {
     "learning_rate": _learning_rate,
     "actor_learning_rate": _learning_rate,
     "critic_learning_rate": _learning_rate,
-    "batch_size": _count(1),
-    "buffer_size": _count(1),
-    "learning_starts": _count(0),
+    "batch_size": count(1),
+    "buffer_size": count(1),
+    "learning_starts": count(0),
     "train_freq": _train_freq,
     "gradient_steps": _gradient_steps,
     "max_grad_norm": _positive,
-    "noise_std": lambda v: None if _positive(v) is None or _number(v) == 0 else "a finite number >= 0",
+    "noise_std": lambda v: None if _positive(v) is None or number(v) == 0 else "a finite number >= 0",
     "reward_scale": _positive,
     "exploration_fraction": _in_range(0.0, 1.0),
     "exploration_initial_eps": _in_range(0.0, 1.0),
     "exploration_final_eps": _in_range(0.0, 1.0),
-    "n_timesteps": _count(1, MAX_TIMESTEPS),
-    "n_envs": _count(1),
+    "n_timesteps": count(1, MAX_TIMESTEPS),
+    "n_envs": count(1),
 }
 
 
 def _net_arch(value: Any) -> bool:
     layers = list(value.values()) if isinstance(value, dict) else [value]
-    return all(isinstance(sizes, list) and all(_whole(n) is not None and _whole(n) >= 1 for n in sizes) for sizes in layers)
+    return all(isinstance(sizes, list) and all(whole(n) is not None and whole(n) >= 1 for n in sizes) for sizes in layers)
 
 
 def check_values(hyperparams: Mapping[str, Any], algo_class: type, where: str) -> None:
@@ -279,13 +279,19 @@ def check_values(hyperparams: Mapping[str, Any], algo_class: type, where: str) -
         problem = check(hyperparams[key]) if key in hyperparams else None
         if problem:
             raise ConfigError(f"{where}: {key} must be {problem}, got {hyperparams[key]!r}")
+    for group in SETTINGS_GROUPS:
+        if group.group in hyperparams and group.group in allowed_keys(algo_class):
+            try:
+                settings_of(group, hyperparams[group.group])
+            except (TypeError, ValueError) as exc:
+                raise ConfigError(f"{where}: {exc}") from None
     for key in OBJECT_KEYS:
         if hyperparams.get(key) is not None:
             raise ConfigError(
                 f"{where}: {key} takes a Python object, which a YAML entry cannot give: leave it out "
                 f"(or pass it to the algorithm in Python), got {hyperparams[key]!r}"
             )
-    batch, buffer = _whole(hyperparams.get("batch_size")), _whole(hyperparams.get("buffer_size"))
+    batch, buffer = whole(hyperparams.get("batch_size")), whole(hyperparams.get("buffer_size"))
     if batch is not None and buffer is not None and batch > buffer:
         raise ConfigError(f"{where}: batch_size {batch} is larger than buffer_size {buffer}: a batch is drawn from the buffer")
     policy_kwargs = hyperparams.get("policy_kwargs", {})
@@ -309,9 +315,6 @@ def check_env_settings(env_kwargs: Mapping[str, Any], where: str) -> None:
     :param env_kwargs: env settings (a config entry's ``env_kwargs``, or the command line's)
     :param where: the file and key, for messages
     """
-    from sb3_maddpg.envs.network import NETWORK_KEYS
-    from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
-
     env_keys = (set(inspect.signature(TrafficSignalEnv.__init__).parameters) - {"self", *NETWORK_KEYS}) | {"preset"}
     for key in env_kwargs:
         if key in NETWORK_KEYS:

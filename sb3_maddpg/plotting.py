@@ -1,4 +1,5 @@
-"""The paper's Fig. 6(a)-(d): training curves, queue, delay and accumulated flow per controller.
+"""The paper's Fig. 6(a)-(d): training curves, queue, delay and accumulated flow per controller; and a
+comparison's per-light delay heat-map (fixed-time against the best learner, with its worst approaches).
 
 Figures are drawn on matplotlib's Agg canvas directly (no pyplot), so plotting never changes the
 backend of a notebook or script that imports this module. Each controller keeps one colour in
@@ -8,10 +9,13 @@ order given.
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
+import matplotlib
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -33,6 +37,7 @@ KNOWN_COLORS = {
 SPARE_COLORS = ("#9467bd", "#e377c2", "#bcbd22", "#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173")
 RULE_BASED = tuple(CONTROLLERS)  # drawn dashed
 FIGURES = ("fig6a_training.png", "fig6b_queue.png", "fig6c_delay.png", "fig6d_flow.png")
+PER_LIGHT_FIGURE = "per_light_delay.png"
 
 
 def controller_colors(names: Sequence[str]) -> dict[str, str]:
@@ -79,9 +84,13 @@ def _save(fig: Figure, ax: Axes, path: Path, empty_text: str) -> Path:
         ax.legend(loc="best", fontsize=9, title="mean ± std over n seeds", title_fontsize=8)
     else:
         ax.text(0.5, 0.5, empty_text, ha="center", va="center", transform=ax.transAxes, color="#555555")
+    return _write(fig, path)
+
+
+def _write(fig: Figure, path: Path, description: str | None = None) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.stem}.tmp.png")
-    fig.savefig(tmp)
+    fig.savefig(tmp, metadata={"Description": description} if description else None)  # a PNG text chunk
     tmp.replace(path)  # never a half-written figure
     return path
 
@@ -173,3 +182,105 @@ def plot_comparison(
             "trips completed, accumulated (veh)",
         ),
     }
+
+
+def _nanmean(values: Sequence[float | None]) -> float:
+    finite = [float(v) for v in values if v is not None and not math.isnan(float(v))]  # NaN is null in the JSON
+    return float(np.mean(finite)) if finite else math.nan
+
+
+def per_light_means(runs: Sequence[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Per light: the mean over seeds of its ``delay_mean`` and of each approach's, and its worst
+    approach, the one of highest mean delay (None where no approach saw a vehicle).
+
+    :param runs: per seed, the ``per_light`` entry of an evaluation's result
+        (:mod:`sb3_maddpg.evaluation.per_light`)
+    """
+    means: dict[str, dict[str, Any]] = {}
+    for tls in dict.fromkeys(t for run in runs for t in run):
+        seen = [run[tls] for run in runs if tls in run]
+        edges = dict.fromkeys(e for light in seen for e in light.get("approaches", {}))
+        approaches = {e: _nanmean([li["approaches"][e]["delay_mean"] for li in seen if e in li["approaches"]]) for e in edges}
+        delays = {e: d for e, d in approaches.items() if not math.isnan(d)}
+        means[tls] = {
+            "delay_mean": _nanmean([li["delay_mean"] for li in seen]),
+            "approaches": approaches,
+            "worst_approach": max(delays, key=delays.get) if delays else None,
+        }
+    return means
+
+
+def _short(name: str, width: int) -> str:
+    """A SUMO id cut to ``width`` characters in its middle (joined clusters' ids run to hundreds; their ends differ)."""
+    head = (width - 1) // 2
+    return name if len(name) <= width else f"{name[:head]}\u2026{name[len(name) - (width - 1 - head) :]}"
+
+
+def plot_per_light_delay(
+    path: Path,
+    per_light: Mapping[str, Sequence[Mapping[str, Any]]],
+    *,
+    worst_of: str | None,
+    best_label: str,
+    scenario: str,
+) -> Path:
+    """A heat-map of each light's average delay (rows) per controller (columns), mean over seeds and
+    annotated, with a last column of ``worst_of``'s worst approach per light (its edge and delay, on the
+    same colour scale): an approach starved while the light's mean looks fine stands out. The PNG's
+    ``Description`` names the rows and columns (``rows: A0, A1; columns: fixed, ...``).
+
+    :param path: the PNG to write
+    :param per_light: controller -> per seed the ``per_light`` entry of its evaluation (controllers
+        without any, e.g. evaluations made before they were recorded, are left out)
+    :param worst_of: the controller whose worst approaches get the last column (None: no such column)
+    :param best_label: what ``worst_of`` is, for its column (``"best learner"``, ``"best controller"``)
+    :param scenario: for the title
+    """
+    means = {c: per_light_means(runs) for c, runs in per_light.items() if runs}
+    lights = list(dict.fromkeys(t for m in means.values() for t in m))
+    columns = [
+        (f"{c}\n({best_label}, n={len(per_light[c])})" if c == worst_of else f"{c}\n(n={len(per_light[c])})") for c in means
+    ]
+    values = [[means[c].get(t, {}).get("delay_mean", math.nan) for c in means] for t in lights]
+    worst = means.get(worst_of, {}) if worst_of is not None else {}
+    if worst:
+        columns.append(f"{worst_of}:\nworst approach")
+        for row, tls in zip(values, lights):
+            edge = worst.get(tls, {}).get("worst_approach")
+            row.append(worst[tls]["approaches"][edge] if edge is not None else math.nan)
+    fig = Figure(figsize=(2.4 + 2.0 * max(len(columns), 1), max(3.0, 1.8 + 0.42 * len(lights))), dpi=120, layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    ax.set_title(f"Average delay per light on {scenario}\n(s/veh, mean over seeds)", fontsize=11)
+    if not lights:
+        ax.set_axis_off()
+        ax.text(
+            0.5,
+            0.5,
+            "no per-light figures in these evaluations (made before they were recorded):\ndelete evals/ to evaluate again",
+            ha="center",
+            va="center",
+            transform=ax.transAxes,
+            color="#555555",
+        )
+        return _write(fig, path, "rows: none; columns: none")
+    grid = np.ma.masked_invalid(np.array(values, dtype=np.float64))
+    cmap = matplotlib.colormaps["YlOrRd"].with_extremes(bad="#dddddd")  # grey: no vehicle on that light
+    top = float(grid.max()) if grid.count() else 1.0
+    image = ax.imshow(grid, cmap=cmap, vmin=0.0, vmax=max(top, 1e-9), aspect="auto")
+    fig.colorbar(image, ax=ax, label="average delay (s/veh)", shrink=0.9)
+    ax.set_xticks(range(len(columns)), columns, fontsize=8)
+    ax.set_yticks(range(len(lights)), [_short(t, 30) for t in lights], fontsize=8)
+    ax.set_ylabel("traffic light")
+    ax.tick_params(top=True, bottom=False, labeltop=True, labelbottom=False)
+    for i, tls in enumerate(lights):
+        for j, value in enumerate(values[i]):
+            text = "\u2013" if math.isnan(value) else f"{value:.1f}"
+            if worst and j == len(columns) - 1 and not math.isnan(value):
+                text = f"{_short(worst[tls]['worst_approach'], 22)}\n{value:.1f}"
+            dark = not math.isnan(value) and value > 0.6 * top
+            ax.text(j, i, text, ha="center", va="center", fontsize=7, color="white" if dark else "black")
+    if worst:
+        ax.axvline(len(columns) - 1.5, color="white", lw=4)  # the worst approaches apart from the lights' means
+    names = [*means, *([f"{worst_of} worst approach"] if worst else [])]
+    return _write(fig, path, f"rows: {', '.join(lights)}; columns: {', '.join(names)}")

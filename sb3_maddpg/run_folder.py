@@ -26,13 +26,16 @@ import signal
 from collections.abc import Iterator
 from pathlib import Path
 
+from sb3_maddpg.common.checks import ConfigError
 from sb3_maddpg.common.utils import write_text_atomic
-from sb3_maddpg.config import ConfigError
 from sb3_maddpg.runs import load_run_config
 
 CONFIG, MODEL, CHECKPOINTS = "config.yml", "model.zip", "checkpoint"
 # Everything a run writes (the validation's files and temporary folders included).
-RUN_FILES = (MODEL, CONFIG, "learning_curve.csv", "tensorboard", CHECKPOINTS, "validation.csv", "best_model.zip")
+RUN_FILES = (
+    *(MODEL, CONFIG, "learning_curve.csv", "monitor.csv", "tensorboard", CHECKPOINTS),
+    *("validation.csv", "best_model.zip"),
+)
 STAGE, LOCK, PROMOTING = ".next-run", ".lock", ".promoting"
 VALIDATION_TEMP = ".validation-"  # the prefix of the folders of candidates being validated
 

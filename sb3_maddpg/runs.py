@@ -18,8 +18,8 @@ from typing import Any
 
 import yaml
 
+from sb3_maddpg.common.checks import ConfigError
 from sb3_maddpg.common.utils import write_text_atomic
-from sb3_maddpg.config import ConfigError
 from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.envs.network import Network
 

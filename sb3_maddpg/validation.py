@@ -29,8 +29,7 @@ import shutil
 import tempfile
 import time
 import warnings
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -39,57 +38,16 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_maddpg.checkpoint import random_state, set_random_state
 from sb3_maddpg.common.utils import write_atomic
-from sb3_maddpg.config import ConfigError, did_you_mean
+from sb3_maddpg.config import ValidationSettings
 from sb3_maddpg.envs.errors import SimulationError, SimulationWarning
+from sb3_maddpg.envs.network import Network
+from sb3_maddpg.envs.sumo import libsumo_in_use
+from sb3_maddpg.evaluation import runner
 from sb3_maddpg.run_folder import VALIDATION_TEMP
 
 BEST_MODEL = "best_model.zip"
 CSV = "validation.csv"
 FILES = (CSV, BEST_MODEL)  # what a run keeps in its checkpoints
-FIELDS = ("seeds", "start", "every")
-
-
-@dataclass(frozen=True)
-class ValidationSettings:
-    """When and on which traffic to validate (the ``validation`` entry of a hyperparameter file).
-
-    :param seeds: SUMO seeds of the validation episodes (one episode each)
-    :param start: network decisions before the first validation
-    :param every: network decisions between validations (validations wait for an episode's end)
-    """
-
-    seeds: tuple[int, ...]
-    start: int = 0
-    every: int = 1
-
-    @classmethod
-    def from_config(cls, value: Mapping[str, Any], where: str) -> ValidationSettings:
-        """Check and read a ``validation`` entry; a ConfigError names what is wrong.
-
-        :param value: the entry (``seeds``, optional ``start`` and ``every``)
-        :param where: the file and key, for the message
-        """
-        if not isinstance(value, Mapping):
-            raise ConfigError(f"{where}: validation must be a dictionary with seeds (and start, every), got {value!r}")
-        for key in value:
-            if key not in FIELDS:
-                hint = did_you_mean(str(key), FIELDS, f"; use {', '.join(FIELDS)}")
-                raise ConfigError(f"{where}: unknown key {key!r} in validation{hint}")
-        seeds = value.get("seeds")
-        if not isinstance(seeds, list) or not seeds or not all(_is_count(s) for s in seeds):
-            raise ConfigError(f"{where}: validation.seeds must be a list of integer SUMO seeds >= 0, got {seeds!r}")
-        if len(set(seeds)) != len(seeds):
-            raise ConfigError(f"{where}: validation.seeds repeats a seed: {seeds!r}; list each seed once")
-        start, every = value.get("start", 0), value.get("every", 1)
-        if not _is_count(start):
-            raise ConfigError(f"{where}: validation.start must be an integer >= 0 (network decisions), got {start!r}")
-        if not _is_count(every) or every < 1:
-            raise ConfigError(f"{where}: validation.every must be an integer >= 1 (network decisions), got {every!r}")
-        return cls(tuple(int(s) for s in seeds), int(start), int(every))
-
-
-def _is_count(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
 
 
 def read_rows(path: Path) -> list[dict[str, str]]:
@@ -116,25 +74,28 @@ class ValidationCallback(BaseCallback):
 
     :param settings: when and on which seeds
     :param out_dir: the run's folder (its ``config.yml`` must exist: the validation reads the env settings from it)
-    :param scenario: the catalogue scenario, or None (``env_kwargs`` then name the network's files)
+    :param network: the network the run trains on
     :param env_kwargs: the training's env settings
     :param steps_per_decision: SB3 timesteps per network decision (one per agent for the shared baselines)
     :param verbose: 1: print each validation's result
+    :param announce: called with each validation's result instead (the CLI's console)
     """
 
     def __init__(
         self,
         settings: ValidationSettings,
         out_dir: Path,
-        scenario: str | None,
+        network: Network,
         env_kwargs: Mapping[str, Any],
         steps_per_decision: int = 1,
         verbose: int = 0,
+        announce: Callable[[str], None] | None = None,
     ) -> None:
         super().__init__(verbose)
+        self.announce = announce if announce is not None else print if verbose else None
         self.settings = settings
         self.out_dir = out_dir
-        self.scenario = scenario
+        self.network = network
         self.env_kwargs = dict(env_kwargs)
         self.steps_per_decision = steps_per_decision
         self.best_delay = np.inf
@@ -192,18 +153,16 @@ class ValidationCallback(BaseCallback):
         self._append(decisions, delay, delays, time.monotonic() - start, best)
         self.logger.record("validation/delay_mean", delay)
         self.logger.record("validation/best_delay_mean", self.best_delay)
-        if self.verbose:
-            print(f"validation at {decisions} decisions: {delay:.2f} s/veh (best {self.best_delay:.2f})")
+        if self.announce is not None:
+            kept = ": the best so far, saved as best_model.zip" if best else f" (best {self.best_delay:.2f})"
+            self.announce(f"validation at {decisions} decisions: {delay:.2f} s/veh{kept}")
         self._last, self._next = decisions, decisions + self.settings.every
         return delay
 
     def _play(self, candidate: Path, seed: int) -> float:
-        from sb3_maddpg.envs.sumo import libsumo_in_use
-        from sb3_maddpg.evaluation.runner import evaluate
-
         kwargs = {**self.env_kwargs, "backend": "traci" if libsumo_in_use() else "libsumo"}
         try:
-            return float(evaluate(str(candidate), self.scenario, seed=seed, env_kwargs=kwargs)["delay_mean"])
+            return float(runner.evaluate(str(candidate), self.network, seed=seed, env_kwargs=kwargs)["delay_mean"])
         except SimulationError as exc:  # one failed episode must not end a long training
             warnings.warn(f"validation episode on seed {seed} failed, scored NaN: {exc}", SimulationWarning, stacklevel=2)
             return float("nan")

@@ -6,9 +6,12 @@ libsumo runs one simulation per process, so every env a test opens is closed by 
 
 from __future__ import annotations
 
+import atexit
 import gc
 import os
+import shutil
 import subprocess
+import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -35,6 +38,11 @@ RESULT_KEYS = {
     "teleports",
     "series",
 }
+
+# What the package caches (``sb3-maddpg scenarios``' counts) goes to a folder of the test session's own,
+# also for the CLI's subprocesses, which inherit it: the tests leave the user's ~/.cache alone.
+os.environ["XDG_CACHE_HOME"] = tempfile.mkdtemp(prefix="sb3_maddpg_test_cache_")
+atexit.register(shutil.rmtree, os.environ["XDG_CACHE_HOME"], ignore_errors=True)
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ROOT / "envs" / "tiny"
@@ -174,8 +182,9 @@ def open_parallel() -> Iterator[Callable[..., TrafficSignalEnv]]:
 
 @pytest.fixture
 def tiny_env() -> Iterator[JointTrafficEnv]:
-    """The tiny scenario's joint env (paper preset: 1 s decisions, 4 s yellow, 5 s min green)."""
-    env = make_env("tiny")
+    """The tiny scenario's joint env under the paper preset (1 s decisions, 4 s yellow, 5 s min green;
+    the scenario's own default is resco's)."""
+    env = make_env("tiny", preset="paper")
     yield env
     env.close()
 

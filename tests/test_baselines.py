@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 import yaml
 
+from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.baselines import JointDiscreteAction, PhaseDDPG, SharedAgentPredictor
 from sb3_maddpg.cli import main
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.evaluation.models import load_model
-from sb3_maddpg.training import default_config_file, train
+from sb3_maddpg.training import train
 from tests.conftest import COLOGNE8_BEGIN
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
@@ -150,7 +151,7 @@ def test_model_of_another_network_is_refused(tmp_path: Path, capsys) -> None:
 @pytest.mark.parametrize("algo", ["dqn", "idqn", "ddpg"])
 def test_shipped_configs_resolve_for_every_entry(algo: str) -> None:
     from sb3_maddpg import config as cfg
-    from sb3_maddpg.training import algo_spec
+    from sb3_maddpg.algos import algo_spec
 
     data = cfg.load_file(default_config_file(algo))
     assert {"default", "sb3_maddpg/tiny-v0", "sb3_maddpg/cologne8-v0"} <= set(data)

@@ -1,6 +1,7 @@
 """The multi-agent replay buffer: per-agent rewards, sub-policy tags, several envs."""
 
 import pickle
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,8 +22,9 @@ def _add(buffer: MultiAgentReplayBuffer, step: int, n_envs: int = 1, with_tags: 
         {"agent_rewards": np.array([step, -step], dtype=np.float32) + e, "TimeLimit.truncated": truncated}
         for e in range(n_envs)
     ]
-    action = np.concatenate([actions, tags], axis=1) if with_tags else actions
-    buffer.add(obs, obs + 1, action, np.full(n_envs, 2.0 * step), np.full(n_envs, truncated), infos)
+    buffer.add(obs, obs + 1, actions, np.full(n_envs, 2.0 * step), np.full(n_envs, truncated), infos)
+    if with_tags:
+        buffer.tag_sub_policies(tags)
 
 
 @pytest.mark.parametrize("n_envs", [1, 3])
@@ -64,8 +66,31 @@ def test_bad_inputs():
         buffer.add(obs, obs, np.zeros((1, 2)), np.zeros(1), np.zeros(1), [{}])
     with pytest.raises(ValueError, match="3 values but the env has 2 agents"):
         buffer.add(obs, obs, np.zeros((1, 2)), np.zeros(1), np.zeros(1), [{"agent_rewards": np.zeros(3)}])
-    with pytest.raises(ValueError, match="expected 2 actions"):
-        buffer.add(obs, obs, np.zeros((1, 3)), np.zeros(1), np.zeros(1), [{"agent_rewards": np.zeros(2)}])
+    with pytest.raises(ValueError, match=r"expected 2 actions \(one per agent\), got 4: tag the sub-policies"):
+        buffer.add(obs, obs, np.zeros((1, 4)), np.zeros(1), np.zeros(1), [{"agent_rewards": np.zeros(2)}])
+
+
+def test_tags_go_to_the_last_added_row_also_when_the_buffer_wraps():
+    buffer = MultiAgentReplayBuffer(3, OBS, ACT, device="cpu")
+    for step in range(4):  # the fourth step overwrites row 0
+        _add(buffer, step)
+    assert buffer.full and buffer.pos == 1
+    np.testing.assert_array_equal(buffer.sub_policies[:, 0], [[3, 0], [1, 2], [2, 3]])
+    _add(buffer, 4, with_tags=False)  # untagged: sub-policy 0
+    np.testing.assert_array_equal(buffer.sub_policies[1, 0], [0, 0])
+
+
+def test_a_buffer_pickled_by_0_1_0_samples_and_fills_on():
+    """tests/data/replay_buffer-0.1.0.pkl: pickled by sb3-maddpg 0.1.0 (commit ebe5879) as checkpoints save it,
+    three steps of 2 envs in 4 rows, the tags then passed in the action columns (now tag_sub_policies)."""
+    with open(Path(__file__).parent / "data" / "replay_buffer-0.1.0.pkl", "rb") as f:
+        buffer = pickle.load(f)
+    assert isinstance(buffer, MultiAgentReplayBuffer) and buffer.pos == 3 and buffer.actions.shape == (4, 2, 2)
+    data = buffer.sample(32)
+    step = data.observations[:, 0].long()
+    assert (data.actions[:, 1] == step % 3).all() and (data.sub_policies[:, 1] == (step + 1) % 4).all()
+    _add(buffer, 3, n_envs=2)
+    np.testing.assert_array_equal(buffer.sub_policies[3], [[3, 0], [3, 0]])
 
 
 @pytest.mark.parametrize("optimize", [False, True])

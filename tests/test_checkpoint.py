@@ -16,10 +16,12 @@ import pytest
 import torch as th
 import yaml
 from conftest import Interrupted, tiny_files
+from stable_baselines3.common.monitor import load_results
 
 from sb3_maddpg import checkpoint
+from sb3_maddpg.algos import ALGOS, algo_spec
 from sb3_maddpg.cli import main
-from sb3_maddpg.training import ALGOS, algo_spec, train
+from sb3_maddpg.training import train
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
@@ -153,6 +155,11 @@ def test_killed_training_resumes_to_exactly_its_total_with_a_continuous_curve(
     kept = manifest["episodes"]
     assert rows[:kept] == before[:kept]  # the curve up to the checkpoint, as the killed run wrote it
     assert not (out / "checkpoint").exists()  # a finished run keeps no checkpoints
+    # SB3's Monitor file holds the same episodes: written again from the restored curve, then appended to.
+    monitor = load_results(str(out))
+    assert list(monitor["l"]) == [int(r["length"]) for r in rows]
+    assert list(monitor["r"]) == pytest.approx([float(r["reward"]) for r in rows], rel=1e-5)
+    assert list(monitor["teleports"]) == [int(r["teleports"]) for r in rows]
 
     # The checkpoint fell on an episode end, and the joint envs' seed streams were restored: the
     # resumed run retraces the uninterrupted one (the shared baselines' SuperSuit envs play new traffic).
@@ -175,6 +182,19 @@ def test_resumed_parallel_simulations_retrace_the_uninterrupted_run(
     train("maddpg", "tiny", out, resume=True, progress_bar=False)
     train("maddpg", "tiny", tmp_path / "ref", config_file=parallel, timesteps=6 * EPISODE, progress_bar=False)
     assert [int(r["episode"]) for r in curve(out)] == [1, 2, 3, 4, 5, 6]
+    assert without_time(curve(out)) == without_time(curve(tmp_path / "ref"))
+
+
+def test_resumed_policy_ensembles_keep_their_running_sub_policies(
+    tmp_path: Path, conf: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """K = 2 sub-policies (eq. 7): a checkpoint saves those of the running episode (MADDPG.get_sub_policies) and the
+    resumed run puts them back (set_sub_policies) instead of drawing new ones: it retraces the uninterrupted run."""
+    ensembles = tmp_path / "ensembles.yml"
+    ensembles.write_text(yaml.safe_dump({"tiny": {**CONFIG, "n_sub_policies": 2}}))
+    out = interrupted_run(tmp_path / "run", ensembles, monkeypatch, timesteps=4 * EPISODE, every=EPISODE)
+    train("maddpg", "tiny", out, resume=True, progress_bar=False)
+    train("maddpg", "tiny", tmp_path / "ref", config_file=ensembles, timesteps=4 * EPISODE, progress_bar=False)
     assert without_time(curve(out)) == without_time(curve(tmp_path / "ref"))
 
 

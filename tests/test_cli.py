@@ -9,10 +9,11 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import TINY_CFG, TINY_ROUTES, add_vehicle, netgenerate, tiny_files
+from conftest import TINY_CFG, TINY_NET, TINY_ROUTES, add_vehicle, netgenerate, tiny_files
 
 from sb3_maddpg.cli import main
 from sb3_maddpg.envs import catalogue
+from sb3_maddpg.envs.network import sha256
 from sb3_maddpg.evaluation import evaluate
 from tests.conftest import RESULT_KEYS
 
@@ -40,8 +41,22 @@ def test_scenarios_lists_the_catalogue(capsys) -> None:
     out = capsys.readouterr().out
     rows = {line.split("│")[1].strip(): line for line in out.splitlines() if line.count("│") >= 5}
     assert set(catalogue()) <= set(rows)
-    assert "2 2 2 2" in rows["tiny"] and "0-300" in rows["tiny"] and "paper" in rows["tiny"]
+    assert "2 2 2 2" in rows["tiny"] and "0-300" in rows["tiny"] and "resco" in rows["tiny"]
     assert "4 2 3 4 3 2 3 4" in rows["cologne8"] and "25200-28800" in rows["cologne8"]
+
+
+def test_scenarios_remembers_the_counts_per_net_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert main(["scenarios"]) == 0
+    first = capsys.readouterr().out
+    cache = tmp_path / "sb3-maddpg" / "signals.json"
+    counts = json.loads(cache.read_text())
+    tiny = next(key for key in counts if key.startswith("tiny:"))
+    assert counts[tiny] == [2, 2, 2, 2] and tiny.endswith(sha256(TINY_NET))  # keyed by the net file's bytes
+    assert main(["scenarios"]) == 0 and capsys.readouterr().out == first  # answered from the cache
+    cache.write_text("{ not json")  # a damaged cache is counted again
+    assert main(["scenarios"]) == 0 and capsys.readouterr().out == first
+    assert json.loads(cache.read_text()) == counts
 
 
 def test_evaluate_writes_the_json(tmp_path: Path, capsys) -> None:
@@ -74,7 +89,7 @@ def test_evaluate_sumocfg(tmp_path: Path) -> None:
     out = tmp_path / "cfg.json"
     assert main(["evaluate", "--sumocfg", str(TINY_CFG), "--controller", "max-pressure", "--json", str(out)]) == 0
     result = json.loads(out.read_text())
-    expected = evaluate("max-pressure", "tiny", seed=0)
+    expected = evaluate("max-pressure", "tiny", seed=0, env_kwargs={"preset": "paper"})  # own files: the paper preset
     assert {k: result[k] for k in SCALARS} == {k: expected[k] for k in SCALARS}
 
 

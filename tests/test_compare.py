@@ -5,27 +5,42 @@ from __future__ import annotations
 import csv
 import json
 import math
+import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
+from sb3_maddpg import algos, training
 from sb3_maddpg import compare as cmp
-from sb3_maddpg import training
 from sb3_maddpg.cli import main
+from sb3_maddpg.compare import settings as compare_settings
+from sb3_maddpg.compare import tasks
 from sb3_maddpg.config import ConfigError
-from sb3_maddpg.plotting import FIGURES, controller_colors
+from sb3_maddpg.plotting import FIGURES, PER_LIGHT_FIGURE, controller_colors
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
 CONTROLLERS = ["fixed", "max-pressure", "random", "maddpg"]
 ARGS = ["--scenario", "tiny", "--algos", ",".join(CONTROLLERS), "--timesteps", "60", "--seeds", "0,1", "--no-progress"]
 MD_COLUMNS = ("average queue (veh/lane)", "average delay (s/veh)", "trips completed", "trip time (s)", "waiting time (s)")
+EMISSIONS = [f"{p}_{s}" for _, p, _, _ in cmp.EMISSION_METRICS for s in ("mean", "std")]
+RULE_BASED = ["fixed", "max-pressure"]
+TINY_LIGHTS = "A0, A1, B0, B1"
 
 
-def read_rows(out: Path) -> list[dict[str, str]]:
-    with (out / "results.csv").open(newline="") as f:
+def read_rows(out: Path, name: str = "results.csv") -> list[dict[str, str]]:
+    with (out / name).open(newline="") as f:
         return list(csv.DictReader(f))
+
+
+def by_hand_interval(values: list[float]) -> tuple[float, float]:
+    """The 95% percentile bootstrap of the mean as results.md states it: 10,000 resamples, numpy seed 0."""
+    x = np.asarray(values, dtype=float)
+    picks = np.random.default_rng(0).integers(0, len(x), size=(10_000, len(x)))
+    low, high = np.percentile(x[picks].mean(axis=1), [2.5, 97.5])
+    return float(low), float(high)
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +66,12 @@ def test_compare_writes_the_table_figures_and_settings(compared: Path) -> None:
     header = next(line for line in md.splitlines() if line.startswith("| controller"))
     assert all(col in header for col in MD_COLUMNS)
     assert "evaluated with seed S" in md and "60 timesteps" in md
-    assert all(" ± " in line for line in md.splitlines() if line.startswith("| fixed"))
+    caption = "Mean over seeds [95% confidence interval: percentile bootstrap of the mean over seeds, 10,000 resamples"
+    assert caption in md and "std" not in header
+    delays = [json.loads((compared / "evals" / "fixed" / f"seed{s}.json").read_text())["delay_mean"] for s in (0, 1)]
+    low, high = by_hand_interval(delays)
+    fixed = next(line for line in md.splitlines() if line.startswith("| fixed"))
+    assert f"| {np.mean(delays):.2f} [{low:.2f}, {high:.2f}] |" in fixed
     for name in FIGURES:
         assert (compared / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
     settings = json.loads((compared / "compare.json").read_text())
@@ -85,9 +105,9 @@ def test_second_compare_reuses_what_exists(compared: Path, monkeypatch: pytest.M
         raise AssertionError("a finished training was redone")
 
     calls = []
-    real_evaluate = cmp.evaluate
+    real_evaluate = tasks.evaluate
     monkeypatch.setattr(training, "train", no_training)
-    monkeypatch.setattr(cmp, "evaluate", lambda c, *a, **kw: calls.append((c, kw["seed"])) or real_evaluate(c, *a, **kw))
+    monkeypatch.setattr(tasks, "evaluate", lambda c, *a, **kw: calls.append((c, kw["seed"])) or real_evaluate(c, *a, **kw))
     result = cmp.compare("tiny", CONTROLLERS, compared, seeds=[0, 1], timesteps=60, progress=False)
     assert calls == [("fixed", 0)]
     assert all(p.stat().st_mtime_ns == t for p, t in mtimes.items() if p.name != "seed0.json" or "fixed" not in str(p))
@@ -102,13 +122,126 @@ def test_a_folder_of_other_settings_is_refused(compared: Path) -> None:
 
 def test_models_trained_under_other_scenario_defaults_are_refused(compared: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """A package update that changes the catalogue's settings must not have the rule-based controllers play another problem."""
-    real = cmp.catalogue_settings
-    monkeypatch.setattr(cmp, "catalogue_settings", lambda name, preset=None: {**real(name, preset), "min_green": 7})
+    real = compare_settings.catalogue_settings
+    monkeypatch.setattr(
+        compare_settings, "catalogue_settings", lambda name, preset=None: {**real(name, preset), "min_green": 7}
+    )
     before = (compared / "compare.json").read_bytes()
-    match = r"models/maddpg/seed0 was trained under other env settings \(min_green=\d+ there, 7 now\): move that run away"
+    match = (
+        r"models/maddpg/seed0 was trained under other env settings \(min_green=\d+ there, 7 now\): move that run away .*"
+        r"--retrain-mismatched, or use another --out \(1 other run does not match either\)$"
+    )
     with pytest.raises(ConfigError, match=match):
         cmp.compare("tiny", CONTROLLERS, compared, seeds=[0, 1], timesteps=60, progress=False)
     assert (compared / "compare.json").read_bytes() == before
+
+
+def test_the_long_form_holds_every_seed_of_the_evaluations(compared: Path) -> None:
+    """results_long.csv: one row per (controller, seed, metric), the evaluation JSON's value; results.csv as before."""
+    rows = read_rows(compared, "results_long.csv")
+    assert tuple(rows[0]) == cmp.LONG_FIELDS == ("scenario", "controller", "seed", "metric", "value", "status")
+    metrics = [k for k, *_ in (*cmp.METRICS, *cmp.EMISSION_METRICS)]
+    expected = [(c, str(s), m) for c in CONTROLLERS for s in (0, 1) for m in metrics]
+    assert [(r["controller"], r["seed"], r["metric"]) for r in rows] == expected  # each once, in the table's order
+    for row in rows:
+        result = json.loads((compared / "evals" / row["controller"] / f"seed{row['seed']}.json").read_text())
+        value = result.get(row["metric"])
+        assert row["scenario"] == "tiny"
+        assert row["value"] == "" if value is None else float(row["value"]) == value, row  # every digit
+        assert row["status"] == ("diverged" if (row["controller"], row["seed"]) == ("random", "1") else "ok"), row
+    assert tuple(read_rows(compared)[0]) == cmp.CSV_FIELDS  # the summary keeps its columns for its readers
+
+
+def test_the_interval_is_a_seeded_percentile_bootstrap_over_seeds() -> None:
+    delays = [18.2, 20.9, 19.4]
+    assert cmp.bootstrap_ci(delays) == by_hand_interval(delays)
+    assert cmp.bootstrap_ci(delays) == cmp.bootstrap_ci(delays)  # seeded: the same table twice
+    good = {k: 1.0 for k, *_ in cmp.METRICS}
+    (three, one) = cmp.summarize(
+        {"three": {s: {**good, "delay_mean": d} for s, d in enumerate(delays)}, "one": {0: {**good, "delay_mean": 4.2}}}
+    )
+    low, high = by_hand_interval(delays)
+    assert (three["delay_ci_low"], three["delay_ci_high"]) == (low, high) and low < sum(delays) / 3 < high
+    assert cmp.format_interval(three, "delay", ".2f") == f"19.50 [{low:.2f}, {high:.2f}]"
+    # one seed: the bootstrap gives the value itself, which results.md shows as no interval
+    assert cmp.bootstrap_ci([4.2]) == (4.2, 4.2) and (one["delay_ci_low"], one["delay_ci_high"]) == (4.2, 4.2)
+    assert cmp.format_interval(one, "delay", ".2f") == "4.20 [n/a]"
+    assert cmp.format_interval({**one, "co2_mean": math.nan}, "co2", ".1f") == "\u2013"
+
+
+@pytest.mark.parametrize(
+    ("train_args", "differs"),
+    [
+        (["--timesteps", "30"], "another budget (n_timesteps: 30 there, 60 now)"),
+        (["--timesteps", "60", "-c", "LR_CONFIG"], "other hyperparameters (learning_rate: 0.0005 there, 'lin_1e-3' now)"),
+    ],
+    ids=["budget", "hyperparameter"],
+)
+def test_a_found_run_that_does_not_match_is_refused_or_retrained(
+    compared: Path, tmp_path: Path, capsys, monkeypatch: pytest.MonkeyPatch, train_args: list[str], differs: str
+) -> None:
+    """A run dropped into the folder with another budget or learning rate is a one-line error naming it; with
+    --retrain-mismatched it alone is trained again (as --overwrite replaces a run) and the results are a fresh
+    compare's (the module's, on the same seeds and budget)."""
+    lr_config = tmp_path / "lr.yml"
+    data = yaml.safe_load(algos.default_config_file("maddpg").read_text())
+    data["sb3_maddpg/tiny-v0"]["learning_rate"] = 5e-4
+    lr_config.write_text(yaml.safe_dump(data))
+    out = tmp_path / "compare"
+    run = out / "models" / "maddpg" / "seed0"
+    train_args = [str(lr_config) if a == "LR_CONFIG" else a for a in train_args]
+    assert main(["train", "--scenario", "tiny", "--seed", "0", *train_args, "--out", str(run), "--no-progress"]) == 0
+    (run / "notes.txt").write_text("mine")  # not a run's file: never removed
+    shutil.copytree(compared / "models" / "maddpg" / "seed1", out / "models" / "maddpg" / "seed1")  # a matching run
+    capsys.readouterr()
+
+    argv = ["compare", "--scenario", "tiny", "--algos", "maddpg", "--timesteps", "60", "--seeds", "0,1", "--out", str(out)]
+    assert main([*argv, "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"sb3-maddpg: error: {run} was trained with {differs}"), err
+    assert "--retrain-mismatched" in err and ("budget" in differs) == ("budget" in err)
+    assert not (out / "compare.json").exists() and not (out / "evals").exists()
+    with pytest.raises(ConfigError, match=r"seed0 was trained with"):  # the same through the API
+        cmp.compare("tiny", ["maddpg"], out, seeds=[0, 1], timesteps=60, progress=False)
+
+    calls = []
+    real_train = training.train
+    monkeypatch.setattr(
+        training, "train", lambda *a, **kw: calls.append((Path(a[2]), kw["overwrite"])) or real_train(*a, **kw)
+    )
+    assert main([*argv, "--no-progress", "--retrain-mismatched"]) == 0
+    assert calls == [(run, True)]  # the mismatched run alone, through train's overwrite
+    assert (run / "notes.txt").read_text() == "mine" and not (run / ".next-run").exists()
+    retrained = yaml.safe_load((run / "config.yml").read_text())
+    assert retrained["n_timesteps"] == 60 and retrained["hyperparams"]["learning_rate"] == "lin_1e-3"
+    fresh = {r["controller"]: r for r in read_rows(compared)}
+    assert read_rows(out) == [fresh["maddpg"]]
+    fields = [k for k, *_ in (*cmp.METRICS, *cmp.EMISSION_METRICS)]
+    for seed in (0, 1):
+        ours, theirs = (json.loads((f / "evals" / "maddpg" / f"seed{seed}.json").read_text()) for f in (out, compared))
+        assert {k: ours[k] for k in fields} == {k: theirs[k] for k in fields}
+    calls.clear()
+    assert main([*argv, "--no-progress"]) == 0 and calls == []  # it matches now: reused
+
+
+def test_every_learners_own_runs_match_when_resumed(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The check reads each record as train writes it (SB3's DDPG adds n_critics to its policy_kwargs, say):
+    a comparison's own trainings are reused by the next call, none refused or retrained."""
+    learners = list(algos.ALGOS)
+    cmp.compare("tiny", learners, tmp_path, seeds=[0], timesteps=30, progress=False)
+    monkeypatch.setattr(training, "train", lambda *a, **kw: pytest.fail(f"{a[2]} was trained again"))
+    cmp.compare("tiny", learners, tmp_path, seeds=[0], timesteps=30, retrain_mismatched=True, progress=False)
+    assert compare_settings.check_trained_runs(cmp.ComparisonFolder(tmp_path), cmp.read_settings(tmp_path)) == []
+
+
+def test_a_model_without_its_training_record_is_refused(tmp_path: Path) -> None:
+    run = tmp_path / "models" / "maddpg" / "seed0"
+    run.mkdir(parents=True)
+    (run / "model.zip").write_bytes(b"someone's model")
+    for retrain in (False, True):  # a retraining would have to delete what no run of train wrote
+        with pytest.raises(ConfigError, match=r"seed0 holds a model.zip without the config.yml of its training"):
+            cmp.compare("tiny", ["maddpg"], tmp_path, seeds=[0], timesteps=60, retrain_mismatched=retrain, progress=False)
+    assert (run / "model.zip").read_bytes() == b"someone's model"
 
 
 @pytest.mark.parametrize(
@@ -146,7 +279,9 @@ def test_diverged_training_keeps_its_row_and_is_not_redone(tmp_path: Path, monke
     maddpg = next(r for r in result["rows"] if r["controller"] == "maddpg")
     assert maddpg["status"] == "diverged" and maddpg["n_seeds"] == 0
     md = (tmp_path / "results.md").read_text()
-    assert "| maddpg | diverged | diverged | diverged | diverged | diverged | 0 | diverged |" in md
+    assert "| maddpg |" + " diverged |" * 8 + " 0 | diverged |" in md  # the five measures and the three emissions
+    kept = [r for r in read_rows(tmp_path, "results_long.csv") if r["controller"] == "maddpg"]
+    assert len(kept) == 8 and all(r["seed"] == "0" and r["value"] == "" and r["status"] == "diverged" for r in kept)
     assert all((tmp_path / name).is_file() for name in FIGURES)
 
 
@@ -156,7 +291,7 @@ def test_model_with_nan_weights_counts_as_diverged(tmp_path: Path, monkeypatch: 
 
     def nan_train(*args, **kwargs):
         path = real_train(*args, **kwargs)
-        model = training.algo_spec("maddpg").load_class().load(path, device="cpu")
+        model = algos.algo_spec("maddpg").load_class().load(path, device="cpu")
         for param in model.policy.parameters():
             param.data.fill_(math.nan)
         model.save(path)
@@ -173,11 +308,111 @@ def test_model_with_nan_weights_counts_as_diverged(tmp_path: Path, monkeypatch: 
 def test_learner_with_other_env_settings_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     other = tmp_path / "other.yml"
     other.write_text(yaml.safe_dump({"sb3_maddpg/tiny-v0": {"env_kwargs": {"preset": "paper"}}}))
-    real = training.default_config_file
-    monkeypatch.setitem(training.ALGOS, "other", training.ALGOS["maddpg"])
-    monkeypatch.setattr(training, "default_config_file", lambda algo: other if algo == "other" else real(algo))
+    real = algos.default_config_file
+    monkeypatch.setitem(algos.ALGOS, "other", algos.ALGOS["maddpg"])
+    monkeypatch.setattr(algos, "default_config_file", lambda algo: other if algo == "other" else real(algo))
     with pytest.raises(ConfigError, match=r"configs/other.yml asks for env settings \{'preset': 'paper'\}"):
         cmp.resolve_settings("tiny", ["fixed", "other"], [0], 60)
+
+
+@pytest.mark.parametrize(
+    ("controller", "preset"), [("fixed", None), ("max-pressure", None), ("max-pressure", "paper"), ("max-pressure", "resco")]
+)
+def test_a_rule_based_controller_scores_as_evaluate_does(
+    tmp_path: Path, capsys, monkeypatch: pytest.MonkeyPatch, controller: str, preset: str | None
+) -> None:
+    """One controller, one number: compare's evaluation of a rule-based controller is `sb3-maddpg evaluate`'s,
+    on the same seed and preset; the terminal's table shows the emissions after the other measures."""
+    options = ["--scenario", "tiny", *(["--preset", preset] if preset else [])]
+    out, alone = tmp_path / "compared", tmp_path / "alone.json"
+    monkeypatch.setenv("COLUMNS", "250")  # one line per row
+    assert main(["compare", *options, "--algos", controller, "--seeds", "1", "--no-progress", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    header = next(line for line in printed.splitlines() if "controller" in line)
+    titles = [title for _, _, title, _ in (*cmp.METRICS, *cmp.EMISSION_METRICS)]
+    assert [header.index(t) for t in titles] == sorted(header.index(t) for t in titles), header
+    assert main(["evaluate", *options, "--controller", controller, "--seed", "1", "--json", str(alone)]) == 0
+    compared = json.loads((out / "evals" / controller / "seed1.json").read_text())
+    evaluated = json.loads(alone.read_text())
+    assert {k: compared[k] for k, *_ in cmp.METRICS} == {k: evaluated[k] for k, *_ in cmp.METRICS}
+
+
+def png_description(path: Path) -> str:
+    """The ``Description`` text chunk of a PNG that plotting wrote."""
+    from PIL import Image
+
+    with Image.open(path) as image:
+        assert image.format == "PNG"
+        return image.text.get("Description", "")
+
+
+@pytest.fixture(scope="module")
+def rule_based(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A finished comparison of the rule-based controllers on tiny (no training: cheap)."""
+    out = tmp_path_factory.mktemp("rule-based")
+    cmp.compare("tiny", RULE_BASED, out, seeds=[0, 1], progress=False)
+    return out
+
+
+def test_the_table_has_the_emissions_and_the_evaluations_their_lights(rule_based: Path) -> None:
+    rows = read_rows(rule_based)
+    assert tuple(rows[0]) == cmp.CSV_FIELDS and list(rows[0])[-len(EMISSIONS) :] == EMISSIONS  # after the other columns
+    for row in rows:
+        co2, fuel, nox = (float(row[f"{p}_mean"]) for p in ("co2", "fuel", "nox"))
+        assert 50 < co2 < 1000 and 0 < fuel and 0 < nox
+    for name in RULE_BASED:
+        per_seed = [json.loads((rule_based / "evals" / name / f"seed{s}.json").read_text()) for s in (0, 1)]
+        row = next(r for r in rows if r["controller"] == name)
+        assert float(row["co2_mean"]) == pytest.approx(sum(r["co2_g_per_veh"] for r in per_seed) / 2, rel=1e-5)
+        assert all(sorted(r["per_light"]) == ["A0", "A1", "B0", "B1"] for r in per_seed)
+    header = next(line for line in (rule_based / "results.md").read_text().splitlines() if line.startswith("| controller"))
+    assert "| waiting time (s) | CO2 (g/veh) | fuel (ml/veh) | NOx (mg/veh) | seeds | status |" in header
+
+
+def test_the_per_light_heat_map_sets_fixed_time_against_the_best(rule_based: Path) -> None:
+    """Without a learner, the best other controller; its worst approach per light gets a column of its own."""
+    figure = rule_based / PER_LIGHT_FIGURE
+    assert png_description(figure) == f"rows: {TINY_LIGHTS}; columns: fixed, max-pressure, max-pressure worst approach"
+    rows = cmp.summarize({"fixed": {0: None}, "maddpg": {0: None}, "max-pressure": {0: {k: 1.0 for k, *_ in cmp.METRICS}}})
+    assert cmp.best_controller(rows, ["maddpg"]) == "max-pressure"  # the learner diverged
+    good = {k: 1.0 for k, *_ in cmp.METRICS}
+    rows = cmp.summarize(
+        {"fixed": {0: good}, "dqn": {0: {**good, "delay_mean": 9.0}}, "ddpg": {0: {**good, "delay_mean": 5.0}}}
+    )
+    assert cmp.best_controller(rows, ["dqn", "ddpg"]) == "ddpg" and cmp.best_controller(rows[:1], []) is None
+
+
+def test_an_older_folder_without_emissions_or_per_light_figures_resumes(
+    rule_based: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Finished evaluations from before emissions and per-light figures are reused as they are: the
+    emission cells show a dash (also where only some seeds lack them), the heat-map leaves them out."""
+    old = tmp_path / "old"
+    shutil.copytree(rule_based, old)
+    (old / PER_LIGHT_FIGURE).unlink()
+    dropped = ("per_light", *(k for k, *_ in cmp.EMISSION_METRICS))
+    for path in [*(old / "evals" / "fixed").glob("*.json"), old / "evals" / "max-pressure" / "seed1.json"]:
+        result = json.loads(path.read_text())
+        path.write_text(json.dumps({k: v for k, v in result.items() if k not in dropped}))
+    calls = []
+    monkeypatch.setattr(tasks, "evaluate", lambda *a, **kw: calls.append(a) or pytest.fail("a finished evaluation was redone"))
+    assert main(["compare", "--out", str(old), "--no-progress"]) == 0
+    assert calls == []
+    rows = {r["controller"]: r for r in read_rows(old)}
+    assert all(rows[c]["status"] == "ok" and rows[c]["n_seeds"] == "2" for c in RULE_BASED)
+    assert all(rows[c][f] == "" for c in RULE_BASED for f in EMISSIONS)  # max-pressure's seed 1 lacks them too
+    assert rows["fixed"]["delay_mean"] == read_rows(rule_based)[0]["delay_mean"]
+    line = next(line for line in (old / "results.md").read_text().splitlines() if line.startswith("| fixed"))
+    assert line.endswith("| \u2013 | \u2013 | \u2013 | 2 | ok |")
+    # only max-pressure's seed 0 has per-light figures: max-pressure alone, with its worst approaches
+    assert (
+        png_description(old / PER_LIGHT_FIGURE) == f"rows: {TINY_LIGHTS}; columns: max-pressure, max-pressure worst approach"
+    )
+    for path in (old / "evals" / "max-pressure").glob("*.json"):
+        result = json.loads(path.read_text())
+        path.write_text(json.dumps({k: v for k, v in result.items() if k != "per_light"}))
+    cmp.compare(None, None, old, progress=False)
+    assert png_description(old / PER_LIGHT_FIGURE) == "rows: none; columns: none"  # a figure that says why it is empty
 
 
 def test_summary_statistics_and_cells() -> None:

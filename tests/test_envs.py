@@ -45,7 +45,7 @@ def test_joint_env_passes_gymnasium_check_env(observation: str) -> None:
 
 @pytest.mark.parametrize("observation", ["lanes", "paper"])
 def test_parallel_env_passes_pettingzoo_api_test(open_parallel, observation: str) -> None:
-    env = open_parallel("tiny", observation=observation)
+    env = open_parallel("tiny", preset="paper", observation=observation)
     parallel_api_test(env, num_cycles=400)  # more cycles than the 300 decisions: the episode ends inside
 
 
@@ -54,7 +54,7 @@ def test_parallel_env_passes_pettingzoo_seed_test() -> None:
     envs = []
 
     def env_fn():
-        envs.append(make_parallel_env("tiny", backend="traci", end=30))
+        envs.append(make_parallel_env("tiny", preset="paper", backend="traci", end=30))
         return envs[-1]
 
     try:
@@ -104,7 +104,7 @@ def test_joint_env_is_the_parallel_env_concatenated(open_env, open_parallel) -> 
     """Same seed and actions: the joint obs is the agents' obs in layout order, the reward their sum."""
     rng = np.random.default_rng(0)
     actions = rng.integers(2, size=(80, 4))
-    par = open_parallel("tiny")
+    par = open_parallel("tiny", preset="paper")  # 1 s decisions: 80 of them
     par_obs, _ = par.reset(seed=5)
     par_history = [(par_obs, None)]
     for a in actions:
@@ -115,7 +115,7 @@ def test_joint_env_is_the_parallel_env_concatenated(open_env, open_parallel) -> 
         par_history.append((par_obs, rewards))
     par.close()
 
-    joint = open_env("tiny")
+    joint = open_env("tiny", preset="paper")
     obs, _ = joint.reset(seed=5)
     layout = joint.agent_layout
     for step, (expected_obs, expected_rewards) in enumerate(par_history):
@@ -183,7 +183,7 @@ def _alternating(steps: int) -> list[np.ndarray]:
 
 
 def test_paper_observation_matches_hand_computation(open_env) -> None:
-    env = open_env("tiny", observation="paper")
+    env = open_env("tiny", preset="paper", observation="paper")  # 1 s decisions
     pe = env.parallel_env
     env.reset(seed=0)
     checked_waits = 0
@@ -200,7 +200,7 @@ def test_paper_observation_matches_hand_computation(open_env) -> None:
 
 
 def test_lanes_observation_matches_hand_computation(open_env) -> None:
-    env = open_env("tiny", observation="lanes")
+    env = open_env("tiny", preset="paper", observation="lanes")  # 1 s decisions
     pe = env.parallel_env
     env.reset(seed=0)
     # Follow each light's green from the states SUMO shows: the phase one-hot is the last green
@@ -263,10 +263,10 @@ def test_cologne8_paper_observation_has_two_values_per_agent(open_env) -> None:
 
 
 def test_second_libsumo_env_is_refused_and_the_first_keeps_running(open_env) -> None:
-    first = open_env("tiny")
+    first = open_env("tiny", preset="paper")  # 1 s decisions
     first.reset(seed=0)
     first.step(np.zeros(4, dtype=int))
-    second = open_env("tiny", end=211)  # new settings, built while libsumo runs: probed by a SUMO subprocess
+    second = open_env("tiny", preset="paper", end=211)  # new settings, built while libsumo runs: probed by a SUMO subprocess
     assert second.parallel_env.possible_agents == first.parallel_env.possible_agents
     with pytest.raises(SimulationError, match=r"libsumo already runs tiny .*backend='traci'"):
         second.reset(seed=0)
@@ -281,7 +281,7 @@ def test_second_libsumo_env_is_refused_and_the_first_keeps_running(open_env) -> 
 
 
 def test_two_traci_envs_run_side_by_side(open_env) -> None:
-    a, b = open_env("tiny", backend="traci", end=20), open_env("tiny", backend="traci", end=20)
+    a, b = open_env("tiny", preset="paper", backend="traci", end=20), open_env("tiny", preset="paper", backend="traci", end=20)
     a.reset(seed=4)
     b.reset(seed=4)
     assert len(sumo_children()) >= 2
@@ -430,7 +430,7 @@ def test_unknown_scenario_suggests_the_right_name() -> None:
         ({"observation": "pixels"}, ScenarioError, "unknown observation 'pixels'"),
         ({"reward": "speed"}, ScenarioError, "unknown reward 'speed'"),
         ({"signal_control": "manual"}, ScenarioError, "unknown signal_control 'manual'"),
-        ({"render_mode": "rgb_array"}, ScenarioError, "unsupported render_mode 'rgb_array'"),
+        ({"render_mode": "rgb"}, ScenarioError, "unsupported render_mode 'rgb'"),
         ({"preset": "fast"}, ScenarioError, "unknown preset 'fast'"),
         ({"backend": "sumo"}, ValueError, "unknown backend 'sumo'"),
         ({"net_file": TINY_NET}, ValueError, "give one network"),
@@ -448,10 +448,10 @@ def test_missing_or_conflicting_inputs() -> None:
         make_env(sumocfg=TINY_CFG, net_file=TINY_NET, route_file=TINY_ROUTES)
 
 
-def test_gui_needs_traci(open_env) -> None:
+def test_sumo_gui_runs_through_traci_where_a_display_exists(open_env, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("DISPLAY", ":0")  # only checked for: no window opens before reset()
     env = open_env("tiny", render_mode="human")
-    with pytest.raises(ValueError, match="sumo-gui needs backend='traci'"):
-        env.reset(seed=0)
+    assert env.parallel_env.backend == "traci"  # chosen for it: libsumo has no GUI
 
 
 @pytest.mark.parametrize(

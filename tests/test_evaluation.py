@@ -18,19 +18,22 @@ from tests.conftest import RESULT_KEYS
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
 TRIP_FIELDS = ("depart", "departDelay", "arrival", "duration", "timeLoss", "waitingTime")
+# The hand computations read the queues once per decision: 1 s decisions (tiny's own preset is resco's).
+PAPER = {"preset": "paper"}
 
 
 @pytest.fixture(scope="module")
 def tiny_max_pressure() -> dict:
-    return evaluate("max-pressure", "tiny", seed=0)
+    return evaluate("max-pressure", "tiny", seed=0, env_kwargs=PAPER)
 
 
 @pytest.fixture
 def own_episode(open_env, tmp_path: Path):
-    """The same episode as ``evaluate("max-pressure", "tiny", seed=0)``, played here with a tripinfo output."""
+    """The same episode as ``tiny_max_pressure``, played here with a tripinfo output."""
     tripinfo = tmp_path / "tripinfo.xml"
     env = open_env(
         "tiny",
+        **PAPER,
         record_queues=True,
         sumo_args=["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"],
     )
@@ -114,13 +117,13 @@ def test_random_controller_depends_on_the_seed() -> None:
 
 
 def test_fixed_time_differs_from_max_pressure(tiny_max_pressure: dict) -> None:
-    fixed = evaluate("fixed", "tiny", seed=0)
+    fixed = evaluate("fixed", "tiny", seed=0, env_kwargs=PAPER)
     assert fixed["controller"] == "fixed"
     assert fixed["series"] != tiny_max_pressure["series"]
 
 
 def test_traci_backend_gives_the_same_metrics(tiny_max_pressure: dict) -> None:
-    assert evaluate("max-pressure", "tiny", seed=0, env_kwargs={"backend": "traci"}) == tiny_max_pressure
+    assert evaluate("max-pressure", "tiny", seed=0, env_kwargs={**PAPER, "backend": "traci"}) == tiny_max_pressure
 
 
 def test_any_predictor_can_be_evaluated() -> None:

@@ -83,7 +83,7 @@ def step_until_done(env: Any, action: np.ndarray = ZEROS) -> tuple[list[np.ndarr
 
 
 def test_killed_sumo_raises_a_clear_error_at_once(open_env) -> None:
-    env = open_env("tiny", backend="traci")
+    env = open_env("tiny", preset="paper", backend="traci")  # 1 s decisions
     before = sumo_children()
     env.reset(seed=0)
     for _ in range(10):
@@ -101,7 +101,7 @@ def test_killed_sumo_raises_a_clear_error_at_once(open_env) -> None:
 
 
 def test_killed_sumo_with_restart_truncates_and_the_next_episode_runs(open_env) -> None:
-    env = open_env("tiny", backend="traci", on_sim_error="restart")
+    env = open_env("tiny", preset="paper", backend="traci", on_sim_error="restart")
     before = sumo_children()
     env.reset(seed=0)
     good = [env.step(ZEROS)[0] for _ in range(10)]

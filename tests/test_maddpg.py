@@ -1,5 +1,8 @@
 """MADDPG with real SB3 training on the cue-matching game (no SUMO)."""
 
+import dataclasses
+from pathlib import Path
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -13,7 +16,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 from sb3_maddpg.common.envs import CueMatchingEnv
 from sb3_maddpg.common.torch_layers import StackedBatchNorm
-from sb3_maddpg.maddpg import MADDPG, MlpPolicy
+from sb3_maddpg.maddpg import MADDPG, ActorUpdate, CriticUpdate, Exploration, MlpPolicy
 from sb3_maddpg.maddpg.actors import MADDPGActors
 
 FAST = dict(learning_starts=200, batch_size=64)
@@ -33,13 +36,13 @@ def _make_env(**kwargs) -> CueMatchingEnv:
         (HETEROGENEOUS, {}),
         (dict(n_agents=3, n_actions=4), dict(policy_kwargs=dict(share_critic=True))),
         (dict(n_agents=3), dict(n_sub_policies=2)),
-        (dict(n_agents=3, n_actions=3), dict(critic_loss="huber")),
+        (dict(n_agents=3, n_actions=3), dict(critic_update=dict(loss="huber"))),
         (dict(n_agents=4, neighbours=CHAIN), dict(policy_kwargs=dict(critic_input="neighbours"))),
         (dict(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN), SHARED_MEAN_FIELD),
-        (dict(n_agents=3), dict(rollout_actions="greedy", exploration_fraction=0.5, exploration_initial_eps=1.0)),
-        (HETEROGENEOUS, dict(actor_gradient="expected")),
+        (dict(n_agents=3), dict(exploration=dict(rollout_actions="greedy", fraction=0.5, initial_eps=1.0))),
+        (HETEROGENEOUS, dict(actor_update=dict(gradient="expected"))),
         (HETEROGENEOUS, dict(policy_kwargs=dict(own_action_head=True))),
-        (HETEROGENEOUS, dict(other_actions="policy", actor_gradient="expected")),
+        (HETEROGENEOUS, dict(actor_update=dict(other_actions="policy", gradient="expected"))),
         (
             dict(n_agents=4, neighbours=CHAIN, neighbour_slots=((1,), (3, 1), (3, 1), (3,))),
             dict(policy_kwargs=dict(critic_input="neighbours", share_critic=True, share_actor=True)),
@@ -73,16 +76,14 @@ def test_constructors_and_defaults():
     env = CueMatchingEnv()
     model = MADDPG(env)
     assert (model.batch_size, model.buffer_size, model.gamma, model.tau) == (512, 100_000, 0.95, 0.01)
-    assert (model.learning_rate, model.noise_std, model.reward_scale, model.max_grad_norm) == (1e-3, 0.01, 1.0, 1.0)
-    assert model.policy.actor_arch == model.policy.critic_arch == [64, 64] and model.critic_loss == "mse"
-    with pytest.raises(ValueError, match="critic_loss must be one of 'mse', 'huber', got 'l2'"):
-        MADDPG(env, critic_loss="l2")
-    assert model.actor_gradient == "gumbel"
-    with pytest.raises(ValueError, match="actor_gradient must be one of 'gumbel', 'expected', got 'exact'"):
-        MADDPG(env, actor_gradient="exact")
-    assert model.other_actions == "buffer"
-    with pytest.raises(ValueError, match="other_actions must be one of 'buffer', 'policy', got 'current'"):
-        MADDPG(env, other_actions="current")
+    assert (model.learning_rate, model.max_grad_norm, model.n_sub_policies) == (1e-3, 1.0, 1)
+    assert model.exploration == Exploration(rollout_actions="sample", noise_std=0.01, fraction=0.0, initial_eps=0.0)
+    assert model.actor_update == ActorUpdate(gradient="gumbel", other_actions="buffer")
+    assert model.critic_update == CriticUpdate(loss="mse", reward_scale=1.0, shared_reward=False)
+    assert model.policy.actor_arch == model.policy.critic_arch == [64, 64]
+    # a group is its class or a dict of its fields
+    model = MADDPG(env, exploration=Exploration(noise_std=0.1), actor_update=dict(gradient="expected"))
+    assert model.exploration.noise_std == 0.1 and model.actor_update == ActorUpdate(gradient="expected")
     assert isinstance(model.policy.actor.hidden[1], th.nn.LeakyReLU)
     assert isinstance(MADDPG("MlpPolicy", env).policy, MlpPolicy)
     assert isinstance(MADDPG(MlpPolicy, DummyVecEnv([_make_env])).policy, MlpPolicy)
@@ -218,7 +219,7 @@ def test_bad_environments():
         MADDPG(_BoxActionEnv())
     with pytest.raises(ValueError, match="shared_reward=True"):
         MADDPG(_NoAgentRewardsEnv(), **FAST).learn(10)
-    MADDPG(_NoAgentRewardsEnv(), shared_reward=True, **FAST).learn(10)
+    MADDPG(_NoAgentRewardsEnv(), critic_update=dict(shared_reward=True), **FAST).learn(10)
     with pytest.raises(ValueError, match="needs an environment"):
         MADDPG()
     with pytest.raises(ValueError, match="n_sub_policies"):
@@ -242,6 +243,92 @@ def test_bad_model_files(tmp_path):
         MADDPG.load(tmp_path / "truncated.zip")
 
 
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(critic_update=dict(loss="l2")), "critic_update.loss must be one of 'mse', 'huber', got 'l2'"),
+        (dict(critic_update=dict(reward_scale=0)), "critic_update.reward_scale must be a finite number > 0, got 0"),
+        (dict(actor_update=dict(gradient="exact")), "actor_update.gradient must be one of 'gumbel', 'expected', got 'exact'"),
+        (dict(actor_update=dict(other_actions="now")), "other_actions must be one of 'buffer', 'policy', got 'now'"),
+        (dict(exploration=dict(rollout_actions="argmax")), "rollout_actions must be one of 'sample', 'greedy', got 'argmax'"),
+        (dict(exploration=dict(fraction=1.5)), r"exploration.fraction must be a number in \[0, 1\], got 1.5"),
+        (dict(exploration=dict(initial_eps=-0.1)), r"exploration.initial_eps must be a number in \[0, 1\], got -0.1"),
+        (dict(exploration=dict(final_eps=True)), r"exploration.final_eps must be a number in \[0, 1\], got True"),
+        (dict(exploration=dict(noise_std=float("nan"))), "exploration.noise_std must be a finite number >= 0, got nan"),
+        (dict(exploration=dict(fractoin=0.5)), "exploration has no setting 'fractoin'; did you mean 'fraction'?"),
+        (dict(actor_update="expected"), "actor_update must be a dict of gradient, other_actions"),
+    ],
+)
+def test_grouped_settings_are_checked(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        MADDPG(CueMatchingEnv(), **kwargs)
+
+
+def test_sub_policies_of_the_running_episodes_are_read_and_set_through_methods():
+    env = make_vec_env(CueMatchingEnv, n_envs=2, env_kwargs=dict(n_agents=2, episode_length=100))
+    model = MADDPG(env, n_sub_policies=3, seed=0, **FAST)
+    assert model.get_sub_policies() is None  # no episode runs before training
+    model.learn(20)
+    running = model.get_sub_policies()
+    assert running.shape == (2, 2) and ((running >= 0) & (running < 3)).all()
+    running += 3
+    assert (model.get_sub_policies() < 3).all()  # a copy
+    model.set_sub_policies(np.array([[2, 1], [0, 2]]))
+    model.learn(2, reset_num_timesteps=False)  # the episodes go on with them: the next step is tagged so
+    buffer = model.replay_buffer
+    np.testing.assert_array_equal(buffer.sub_policies[buffer.pos - 1], [[2, 1], [0, 2]])
+    for bad, match in (
+        (np.zeros((1, 2), dtype=int), r"integers of shape \(2, 2\)"),
+        (np.full((2, 2), 0.5), "integers of shape"),
+        (np.full((2, 2), 3), r"must be in \[0, 3\)"),
+    ):
+        with pytest.raises(ValueError, match=match):
+            model.set_sub_policies(bad)
+    model.set_sub_policies(None)  # none running: the next training start draws them
+    model.learn(2, reset_num_timesteps=False)
+    assert model.get_sub_policies().shape == (2, 2)
+
+
+DATA = Path(__file__).parent / "data"
+SLOTS = ((1,), (3, 1), (3, 1), (3,))
+
+
+@pytest.mark.parametrize(
+    "name, env_kwargs",
+    [
+        ("joint", dict(n_agents=2, n_actions=(2, 3))),
+        ("slots-own-head", dict(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN, neighbour_slots=SLOTS)),
+    ],
+)
+def test_models_saved_by_0_1_0_load_and_predict_as_they_did(name, env_kwargs, tmp_path):
+    """tests/data/maddpg-0.1.0-*.zip were written by sb3-maddpg 0.1.0 (commit ebe5879, flat settings), the .npz
+    beside them by the same code: its predictions (per sub-policy) and critic values on fixed inputs."""
+    expected = np.load(DATA / f"maddpg-0.1.0-{name}.npz")
+    env = CueMatchingEnv(**env_kwargs)
+    model = MADDPG.load(DATA / f"maddpg-0.1.0-{name}.zip", env=env)
+    for k, predictions in enumerate(expected["predictions"]):
+        model.policy.sub_policies[:] = k
+        np.testing.assert_array_equal(model.predict(expected["obs"], deterministic=True)[0], predictions)
+    obs, actions = th.as_tensor(expected["obs"]), th.as_tensor(expected["actions"])
+    model.policy.set_training_mode(False)
+    with th.no_grad():
+        np.testing.assert_array_equal(model.critic(obs, model.critic.one_hot(actions)).numpy(), expected["q"])
+    np.testing.assert_array_equal(model.get_sub_policies(), expected["sub_policies"])
+    if name == "slots-own-head":  # every flat setting of 0.1.0 was saved with a value of its own: each reaches its group
+        assert model.exploration == Exploration("greedy", noise_std=0.05, fraction=0.5, initial_eps=1.0, final_eps=0.1)
+        assert model.actor_update == ActorUpdate(gradient="expected", other_actions="policy")
+        assert model.critic_update == CriticUpdate(loss="huber", reward_scale=0.5, shared_reward=True)
+        assert (model.n_sub_policies, model.max_grad_norm, model.policy.own_action_head) == (2, 0.5, True)
+    else:
+        assert (model.exploration, model.actor_update, model.critic_update) == (Exploration(), ActorUpdate(), CriticUpdate())
+    assert not hasattr(model, "noise_std") and not hasattr(model, "actor_gradient")
+    # saved again, it holds the groups; load's keyword arguments may still use the flat names
+    model.save(tmp_path / "model.zip")
+    again = MADDPG.load(tmp_path / "model.zip", env=env, noise_std=0.2)
+    assert again.exploration == dataclasses.replace(model.exploration, noise_std=0.2)
+    assert again.critic_update == model.critic_update
+
+
 def test_neighbourhood_critics_read_only_their_neighbours(tmp_path):
     env = CueMatchingEnv(n_agents=4, n_actions=(2, 3, 2, 3), n_distractors=1, neighbours=CHAIN)
     model = MADDPG(env, seed=0, **FAST, policy_kwargs=dict(critic_input="neighbours")).learn(300)
@@ -255,7 +342,7 @@ def test_neighbourhood_critics_read_only_their_neighbours(tmp_path):
         assert th.equal(changed[:2], q[:2]) and not th.allclose(changed[2:], q[2:])
     _assert_own_action_correction(critic, obs, th.tensor([[0, 1, 1, 2]] * 8), [1, 2, 0, 1])
     # The masked first-layer weights get no gradient: training leaves them where they started.
-    outside = critic.input_mask.expand_as(critic.input_layer.weight) == 0
+    outside = critic.inputs.mask.expand_as(critic.input_layer.weight) == 0
     assert outside.any() and not critic.input_layer.weight[outside].any()  # zero from the start, and kept
     model.save(tmp_path / "model.zip")
     loaded = MADDPG.load(tmp_path / "model.zip", env=env)
@@ -291,17 +378,14 @@ def test_neighbourhood_critics_refuse_what_they_cannot_do():
 def test_random_action_schedule_explores_then_decays():
     env = CueMatchingEnv(n_agents=3, n_actions=(2, 3, 4))
     # Always random: the stored actions are uniform over every agent's own phases, whatever the actors prefer.
-    model = MADDPG(env, seed=0, **FAST, exploration_initial_eps=1.0, exploration_final_eps=1.0).learn(1200)
+    model = MADDPG(env, seed=0, **FAST, exploration=dict(initial_eps=1.0, final_eps=1.0)).learn(1200)
     stored = model.replay_buffer.actions[: model.replay_buffer.pos, 0, :3].astype(int)
     for agent, n in enumerate(env.n_actions):
         counts = np.bincount(stored[:, agent], minlength=n)
         assert len(counts) == n and np.allclose(counts / counts.sum(), 1 / n, atol=0.06), (agent, counts)
     # 1 -> 0 over the first half: the rate is DQN's linear schedule, and then the actors act alone.
-    model = MADDPG(env, seed=0, **FAST, exploration_fraction=0.5, exploration_initial_eps=1.0).learn(400)
+    model = MADDPG(env, seed=0, **FAST, exploration=dict(fraction=0.5, initial_eps=1.0)).learn(400)
     assert model.exploration_rate == 0.0 and model.exploration_schedule(0.75) == pytest.approx(0.5)
-    for name in ("exploration_fraction", "exploration_initial_eps", "exploration_final_eps"):
-        with pytest.raises(ValueError, match=f"{name} must be a number in \\[0, 1\\], got 1.5"):
-            MADDPG(env, **{name: 1.5})
 
 
 def test_greedy_rollouts_play_the_actors_argmax():
@@ -313,12 +397,10 @@ def test_greedy_rollouts_play_the_actors_argmax():
     assert not th.equal(model.policy.explore(obs, subs, noise_std=0.0, sample=True), greedy)  # softmax samples
     # what MADDPG's rollouts play: the argmax without the noise layer, softmax samples by default
     model._last_obs = obs[:1].numpy()
-    model.noise_std, model.rollout_actions = 0.0, "greedy"
+    model.exploration = Exploration(rollout_actions="greedy", noise_std=0.0)
     assert all(np.array_equal(model._sample_action(0)[0], greedy[:1].numpy()) for _ in range(20))
-    model.rollout_actions = "sample"
+    model.exploration = Exploration(rollout_actions="sample", noise_std=0.0)
     assert not all(np.array_equal(model._sample_action(0)[0], greedy[:1].numpy()) for _ in range(20))
-    with pytest.raises(ValueError, match="rollout_actions must be one of 'sample', 'greedy', got 'argmax'"):
-        MADDPG(env, rollout_actions="argmax")
 
 
 def test_shared_actors_are_one_network_per_shape(tmp_path):
@@ -370,10 +452,10 @@ def test_shared_batch_norm_takes_statistics_over_every_agent_of_a_network():
 
 def _assert_own_action_correction(critic, obs: th.Tensor, actions: th.Tensor, replacements: list[int]) -> None:
     """The actor loss's corrected critic equals the critic recomputed with agent i's action replaced by ``replacements[i]``,
-    and so does the critic of every own action (``actor_gradient="expected"``)."""
-    max_actions = critic.own_action_mask.shape[1]
+    and so does the critic of every own action (``gradient="expected"``)."""
+    max_actions = critic.inputs.max_actions
     own = th.nn.functional.one_hot(th.tensor(replacements).view(-1, 1).expand(-1, obs.shape[0]), max_actions).float()
-    own = own * critic.own_action_mask.unsqueeze(1)
+    own = own * critic.inputs.own_action_mask.unsqueeze(1)
     buffer_own = th.nn.functional.one_hot(actions.T, max_actions).float()
     corrected = critic.q_with_own_actions(obs, critic.one_hot(actions), buffer_own, own)
     for i, a in enumerate(replacements):
@@ -381,7 +463,7 @@ def _assert_own_action_correction(critic, obs: th.Tensor, actions: th.Tensor, re
         replaced[:, i] = a
         assert th.allclose(corrected[i], critic(obs, critic.one_hot(replaced))[i], atol=1e-5)
     every = critic.q_of_every_own_action(obs, critic.one_hot(actions), buffer_own)
-    for i, n_actions in enumerate(critic.own_action_mask.sum(1).tolist()):
+    for i, n_actions in enumerate(critic.inputs.own_action_mask.sum(1).tolist()):
         for a in range(n_actions):
             replaced = actions.clone()
             replaced[:, i] = a
@@ -416,10 +498,8 @@ def test_own_action_head_critics_give_a_value_per_own_phase(policy_kwargs, tmp_p
         one_hot = critic.one_hot(replaced)
         assert th.allclose(critic.q_of_every_own_action(obs, one_hot, critic.own_actions(one_hot))[i], every[i], atol=1e-5)
     _assert_own_action_correction(critic, obs, actions, [1, 2, 0, 1])
-    if critic.input_mask is not None:  # separate critics hold no weights on their own action
-        assert not (critic.input_layer.weight * critic.input_mask)[critic.net_of_agent.unsqueeze(1), critic.own_action_rows][
-            critic.own_action_mask
-        ].any()
+    if getattr(critic.inputs, "mask", None) is not None:  # separate critics hold no weights on their own action
+        assert not critic.own_action_rows().any()
     model.save(tmp_path / "model.zip")
     loaded = MADDPG.load(tmp_path / "model.zip", env=env)
     assert loaded.policy.own_action_head and th.equal(loaded.critic(obs, critic.one_hot(actions)), q)
@@ -430,7 +510,7 @@ def test_own_action_head_critics_give_a_value_per_own_phase(policy_kwargs, tmp_p
 @pytest.mark.parametrize("other_actions", ["buffer", "policy"])
 def test_actor_losses_replace_own_actions_in_the_buffer_or_the_current_joint_action(other_actions, monkeypatch):
     env = CueMatchingEnv(**HETEROGENEOUS)
-    model = MADDPG(env, seed=0, **FAST, actor_gradient="expected", other_actions=other_actions).learn(300)
+    model = MADDPG(env, seed=0, **FAST, actor_update=dict(gradient="expected", other_actions=other_actions)).learn(300)
     data = model.replay_buffer.sample(16)
     with th.no_grad():
         greedy = model.actor(data.observations, data.sub_policies).argmax(dim=-1).T
@@ -479,7 +559,7 @@ def test_mean_field_critics_read_their_own_and_their_neighbours_mean(share_criti
     assert critic.input_layer.weight.shape[:2] == (1 if share_critic else 4, 2 * (4 + 3))
     # the first layer reads [o_i, a_i, mean of the neighbours' o_j, mean of their a_j], zero-padded to 4 and 3
     padded, one_hot = _padded_inputs(layout, obs, actions, 4, 3)
-    pre = critic._pre_activation(obs, critic.one_hot(actions))
+    pre = critic.pre_activation(obs, critic.one_hot(actions))
     for i, near in enumerate(CHAIN):
         x = th.cat([padded[:, i], one_hot[:, i], padded[:, list(near)].mean(1), one_hot[:, list(near)].mean(1)], dim=1)
         net = 0 if share_critic else i
@@ -506,7 +586,7 @@ def test_a_shared_neighbourhood_critic_reads_each_neighbour_in_its_slot(tmp_path
     assert critic.input_layer.weight.shape[:2] == (1, 5 * (4 + 3))  # own block and slots 0-3
     obs, actions = th.rand(8, layout.obs_dim), th.tensor([[0, 1, 1, 2]] * 8)
     padded, one_hot = _padded_inputs(layout, obs, actions, 4, 3)
-    pre = critic._pre_activation(obs, critic.one_hot(actions))
+    pre = critic.pre_activation(obs, critic.one_hot(actions))
     weight, bias = critic.input_layer.weight[0], critic.input_layer.bias[0]
     for i, near in enumerate(CHAIN):
         blocks = [th.zeros(8, 7) for _ in range(5)]

@@ -1,6 +1,7 @@
 """The batched update of all agents equals the straightforward per-agent loop (benchmarks/update_cost.py)."""
 
 import importlib.util
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -14,20 +15,33 @@ _spec = importlib.util.spec_from_file_location("update_cost", Path(__file__).par
 update_cost = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(update_cost)
 
+# four lights in a row, of two shapes; the neighbours in compass slots (west 3, east 1) for the shared slot critic
+CHAIN = dict(
+    n_agents=4,
+    n_actions=(2, 3, 2, 3),
+    n_distractors=(1, 0, 2, 1),
+    neighbours=((1,), (0, 2), (1, 3), (2,)),
+    neighbour_slots=((1,), (3, 1), (3, 1), (3,)),
+)
+HETEROGENEOUS = dict(n_agents=3, n_actions=(2, 3, 4), n_distractors=(0, 2, 1))
+CRITICS = [
+    dict(critic_input=kind, share_critic=share, own_action_head=head)
+    for kind, share, head in itertools.product(("joint", "neighbours", "mean-field"), (False, True), (False, True))
+]
+
 
 def _loop_parameters(loop, which: str) -> list[th.Tensor]:
     return [p for m in getattr(loop, which) for p in m.parameters()]
 
 
-@pytest.mark.parametrize("share_critic", [False, True])
-@pytest.mark.parametrize("env_kwargs", [dict(n_agents=3), dict(n_agents=3, n_actions=(2, 3, 4), n_distractors=(0, 2, 1))])
-def test_batched_update_equals_per_agent_loop(share_critic, env_kwargs):
+def _assert_batched_update_equals_loop(env_kwargs: dict, policy_kwargs: dict, actor_update: dict | None = None) -> None:
     env = CueMatchingEnv(**env_kwargs)
     # Gradients that are zero up to rounding (a bias before batch normalisation) become lr-sized steps
     # under Adam's default eps; a larger eps keeps them at rounding size, real gradients still dominate
-    policy_kwargs = dict(share_critic=share_critic, optimizer_kwargs=dict(eps=1e-4))
-    model = MADDPG(env, learning_starts=200, batch_size=64, seed=1, policy_kwargs=policy_kwargs).learn(200)
-    loop = update_cost.LoopMADDPG.from_policy(model.policy)
+    policy_kwargs = dict(policy_kwargs, optimizer_kwargs=dict(eps=1e-4))
+    kwargs = dict(seed=1, policy_kwargs=policy_kwargs, actor_update=actor_update)
+    model = MADDPG(env, learning_starts=200, batch_size=64, **kwargs).learn(200)
+    loop = update_cost.LoopMADDPG.from_policy(model.policy, **(actor_update or {}))
     for _ in range(3):
         np.random.seed(0)
         th.manual_seed(0)
@@ -41,5 +55,26 @@ def test_batched_update_equals_per_agent_loop(share_critic, env_kwargs):
         for p_loop, p_batched in zip(_loop_parameters(loop, which), _loop_parameters(copied, which), strict=True):
             assert th.allclose(p_loop, p_batched, atol=1e-5), which
     # the update moved the parameters (the comparison is not vacuous)
-    initial = update_cost.LoopMADDPG.from_policy(MADDPG(env, seed=1, policy_kwargs=policy_kwargs).policy)
-    assert not all(th.allclose(a, b) for a, b in zip(_loop_parameters(initial, "actors"), _loop_parameters(copied, "actors")))
+    initial = update_cost.LoopMADDPG.from_policy(MADDPG(env, **kwargs).policy)
+    for which in ("actors", "critics"):
+        assert not all(th.allclose(a, b) for a, b in zip(_loop_parameters(initial, which), _loop_parameters(copied, which)))
+
+
+@pytest.mark.parametrize("share_critic", [False, True])
+@pytest.mark.parametrize("env_kwargs", [dict(n_agents=3), HETEROGENEOUS], ids=["homogeneous", "heterogeneous"])
+def test_batched_update_equals_per_agent_loop(share_critic, env_kwargs):
+    _assert_batched_update_equals_loop(env_kwargs, dict(share_critic=share_critic))
+
+
+@pytest.mark.parametrize(
+    "critic", CRITICS, ids=["-".join(f"{k}={v}" for k, v in critic.items() if v not in (False, "joint")) for critic in CRITICS]
+)
+def test_batched_update_equals_per_agent_loop_for_every_critic(critic):
+    _assert_batched_update_equals_loop(CHAIN, critic)
+
+
+@pytest.mark.parametrize("own_action_head", [False, True])
+@pytest.mark.parametrize("gradient, other_actions", itertools.product(("gumbel", "expected"), ("buffer", "policy")))
+def test_batched_update_equals_per_agent_loop_for_every_actor_objective(gradient, other_actions, own_action_head):
+    actor_update = dict(gradient=gradient, other_actions=other_actions)
+    _assert_batched_update_equals_loop(HETEROGENEOUS, dict(own_action_head=own_action_head), actor_update)

@@ -46,7 +46,8 @@ def readings(draw: st.DrawFn, n_lanes: int) -> LaneReadings:
     halting = np.floor(vehicles * draw(hnp.arrays(np.float64, n_lanes, elements=st.floats(0, 1))))
     waiting = draw(hnp.arrays(np.float64, n_lanes, elements=st.floats(0, 1e5)))
     first_wait = np.minimum(waiting, draw(hnp.arrays(np.float64, n_lanes, elements=st.floats(0, 1e4))))
-    return LaneReadings(vehicles, halting, waiting, first_wait)
+    co2 = draw(hnp.arrays(np.float64, n_lanes, elements=st.floats(0, 1e6)))  # mg/s of the lane's vehicles
+    return LaneReadings(vehicles, halting, waiting, first_wait, co2)
 
 
 @settings(SETTINGS, max_examples=150)
@@ -70,6 +71,9 @@ def test_rewards_are_finite_and_match_the_formula(data, layout, a1: float, b1: f
             assert np.all(r <= 0)
         elif kind == "diff-waiting-time":
             expected = [(before.waiting[idx].sum() - after.waiting[idx].sum()) / 100 * scale for idx in in_lanes]
+            np.testing.assert_allclose(r, expected, rtol=1e-9, atol=1e-9)
+        elif kind == "co2":
+            expected = [-after.co2[idx].sum() / 1000 * scale for idx in in_lanes]  # g/s
             np.testing.assert_allclose(r, expected, rtol=1e-9, atol=1e-9)
 
 

@@ -73,7 +73,7 @@ def test_bad_hyperparameters_are_refused_before_anything_is_written(tmp_path: Pa
 
 def test_a_diverging_training_stops_with_one_line_and_keeps_its_last_good_checkpoint(tmp_path: Path, capsys) -> None:
     # In range, but rewards of 1e300 overflow the critics: the weights turn NaN within the first gradient steps.
-    conf = _write(tmp_path / "huge.yml", {**FAST, "reward_scale": 1e300})
+    conf = _write(tmp_path / "huge.yml", {**FAST, "critic_update": {"reward_scale": 1e300}})
     out = tmp_path / "run"
     assert _train(conf, out, "--timesteps", "3000", "--checkpoint-every", "60") == 1
     line = cli_error(capsys)

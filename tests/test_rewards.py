@@ -14,7 +14,7 @@ from sb3_maddpg.envs.rewards import check_paper_weights, lane_priorities
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
-STEPS = 150
+STEPS = 150  # one-second decisions: the tests ask for the paper preset
 
 
 def _policy(t: int) -> np.ndarray:
@@ -51,7 +51,9 @@ def _paper_by_hand(weights: dict, priority: dict[str, set[str]], scale: float = 
 def test_paper_reward_with_priority_lanes(open_env) -> None:
     weights = {"a1": 1.0, "b1": 0.01, "a2": 0.8, "b2": 0.2}
     # For A0: one priority approach named by its lane id, one by its edge id.
-    env = open_env("tiny", reward="paper", reward_weights=weights, priority_lanes={"A0": ["A1A0_0", "bottom0A0"]})
+    env = open_env(
+        "tiny", preset="paper", reward="paper", reward_weights=weights, priority_lanes={"A0": ["A1A0_0", "bottom0A0"]}
+    )
     with_priority = _paper_by_hand(weights, {"A0": {"A1A0_0", "bottom0A0_0"}})
     without = _paper_by_hand(weights, {})
     ignoring_priority = []
@@ -69,10 +71,12 @@ def test_paper_reward_with_priority_lanes(open_env) -> None:
 
 
 def test_paper_reward_priority_changes_only_that_light(open_env) -> None:
-    plain = open_env("tiny", reward_weights={"a2": 0.8, "b2": 0.2})
+    plain = open_env("tiny", preset="paper", reward_weights={"a2": 0.8, "b2": 0.2})
     got_plain, _ = _rewards_and_hand(plain, lambda s, t: 0.0)
     plain.close()
-    prio = open_env("tiny", reward_weights={"a2": 0.8, "b2": 0.2}, priority_lanes={"B1": "A1B1"})  # one edge, as a str
+    prio = open_env(
+        "tiny", preset="paper", reward_weights={"a2": 0.8, "b2": 0.2}, priority_lanes={"B1": "A1B1"}
+    )  # one edge, as a str
     got_prio, _ = _rewards_and_hand(prio, lambda s, t: 0.0)
     np.testing.assert_allclose(got_prio[:, :3], got_plain[:, :3])
     assert not np.allclose(got_prio[:, 3], got_plain[:, 3])
@@ -80,21 +84,21 @@ def test_paper_reward_priority_changes_only_that_light(open_env) -> None:
 
 def test_paper_reward_defaults_and_scale(open_env) -> None:
     defaults = {"a1": 1.0, "b1": 0.01, "a2": 0.5, "b2": 0.5}
-    env = open_env("tiny", reward_scale=0.1)
+    env = open_env("tiny", preset="paper", reward_scale=0.1)
     got, expected = _rewards_and_hand(env, _paper_by_hand(defaults, {}, scale=0.1))
     np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-12)
     assert got.min() < 0
 
 
 def test_queue_reward(open_env) -> None:
-    env = open_env("tiny", reward="queue", reward_scale=2.0)
+    env = open_env("tiny", preset="paper", reward="queue", reward_scale=2.0)
     got, expected = _rewards_and_hand(env, lambda s, t: -2.0 * _lanes(s.in_lanes, libsumo.lane.getLastStepHaltingNumber).sum())
     np.testing.assert_allclose(got, expected)
     assert got.min() <= -4
 
 
 def test_pressure_reward(open_env) -> None:
-    env = open_env("tiny", reward="pressure")
+    env = open_env("tiny", preset="paper", reward="pressure")
 
     def hand(s, t) -> float:
         vehicles = libsumo.lane.getLastStepVehicleNumber
@@ -106,7 +110,7 @@ def test_pressure_reward(open_env) -> None:
 
 
 def test_diff_waiting_time_reward(open_env) -> None:
-    env = open_env("tiny", reward="diff-waiting-time", reward_scale=3.0)
+    env = open_env("tiny", preset="paper", reward="diff-waiting-time", reward_scale=3.0)
     last: dict[str, float] = {}
 
     def hand(s, t) -> float:

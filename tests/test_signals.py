@@ -71,7 +71,7 @@ def test_tiny_signal_layout_matches_sumo(tiny_env) -> None:
 def test_paper_preset_yellow_and_min_green(open_env, tmp_path: Path) -> None:
     """1 s decisions, 4 s yellow, 5 s min green: the yellow spans four decisions."""
     args, out = _state_recorder(tmp_path)
-    env = open_env("tiny", sumo_args=args)
+    env = open_env("tiny", preset="paper", sumo_args=args)
     pe = env.parallel_env
     assert (pe.delta_time, pe.yellow_time, pe.min_green) == (1, 4, 5)
     env.reset(seed=0)
@@ -111,7 +111,7 @@ def test_resco_preset_serves_the_yellow_inside_the_step(open_env, tmp_path: Path
 
 def test_no_yellow_switches_at_once(open_env, tmp_path: Path) -> None:
     args, out = _state_recorder(tmp_path)
-    env = open_env("tiny", yellow_time=0, min_green=3, sumo_args=args)
+    env = open_env("tiny", preset="paper", yellow_time=0, min_green=3, sumo_args=args)
     env.reset(seed=0)
     for _ in range(8):
         env.step(np.ones(4, dtype=int))
@@ -121,7 +121,7 @@ def test_no_yellow_switches_at_once(open_env, tmp_path: Path) -> None:
 
 def test_min_green_zero_switches_at_the_first_decision(open_env, tmp_path: Path) -> None:
     args, out = _state_recorder(tmp_path)
-    env = open_env("tiny", min_green=0, sumo_args=args)
+    env = open_env("tiny", preset="paper", min_green=0, sumo_args=args)
     env.reset(seed=0)
     for t in range(10):
         env.step(np.full(4, 1 if t < 4 else 0))  # back to 0 from t=4: allowed as soon as the yellow ended
@@ -131,7 +131,7 @@ def test_min_green_zero_switches_at_the_first_decision(open_env, tmp_path: Path)
 
 def test_max_green_forces_the_next_green(open_env, tmp_path: Path) -> None:
     args, out = _state_recorder(tmp_path)
-    env = open_env("tiny", max_green=6, sumo_args=args)  # paper preset: 1 s decisions, 4 s yellow, 5 s min green
+    env = open_env("tiny", preset="paper", max_green=6, sumo_args=args)  # 1 s decisions, 4 s yellow, 5 s min green
     env.reset(seed=0)
     for _ in range(14):
         env.step(np.zeros(4, dtype=int))  # always ask for green 0
@@ -146,7 +146,7 @@ def test_max_green_below_min_green_is_refused(open_env) -> None:
 
 
 def test_lanes_observation_flags_when_a_switch_is_allowed(open_env) -> None:
-    env = open_env("tiny")
+    env = open_env("tiny", preset="paper")  # 1 s decisions
     env.reset(seed=0)
     flag = env.agent_layout.obs_slices[0].stop - 1
     one_hot = slice(flag - 2, flag)
@@ -162,7 +162,7 @@ def test_lanes_observation_flags_when_a_switch_is_allowed(open_env) -> None:
 
 def test_fixed_time_program_runs_and_ignores_actions(open_env, tmp_path: Path) -> None:
     args, out = _state_recorder(tmp_path)
-    env = open_env("tiny", signal_control="program", sumo_args=args)
+    env = open_env("tiny", preset="paper", signal_control="program", sumo_args=args)
     pe = env.parallel_env
     env.reset(seed=0)
     phases = []

@@ -12,13 +12,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from stable_baselines3.common.monitor import load_results
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_maddpg import MADDPG, make_env
 from sb3_maddpg import config as cfg
+from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.cli import main
 from sb3_maddpg.evaluation import evaluate
-from sb3_maddpg.training import default_config_file, train
+from sb3_maddpg.training import train
 
 ROOT = Path(__file__).resolve().parents[1]
 # Fast settings every learner accepts: learning starts within the first episode of tiny.
@@ -63,6 +65,12 @@ def test_shipped_config_resolves_for_every_entry() -> None:
         ({"env_kwargs": ["resco"]}, r"env_kwargs must be dict"),
         ({"policy_kwargs": "dict(net_arch=[64,"}, r"policy_kwargs .* is not a valid expression"),
         ({"n_envs": 0}, r"n_envs must be a whole number >= 1"),
+        (
+            {"actor_gradient": "expected"},
+            r"actor_gradient is now actor_update.gradient: write `actor_update: \{gradient: 'expected'\}`",
+        ),
+        ({"exploration": {"noise_std": -1}}, r"exploration.noise_std must be a finite number >= 0, got -1"),
+        ({"critic_update": {"los": "huber"}}, r"critic_update has no setting 'los'; did you mean 'loss'"),
     ],
 )
 def test_bad_config_entries_are_named(entry: dict, match: str) -> None:
@@ -94,7 +102,11 @@ def test_cli_train_writes_model_config_curve_and_logs_then_evaluates(tmp_path: P
     assert [int(r["episode"]) for r in rows] == [1, 2, 3]  # 30 decisions per episode at 10 s
     assert int(rows[-1]["timesteps"]) == 90
     assert any((out / "tensorboard").rglob("events.out.tfevents.*"))
-    capsys.readouterr()
+    monitor = load_results(str(out))  # SB3's Monitor format, for results_plotter and rl-zoo3's plot_train
+    assert list(monitor["l"]) == [30, 30, 30] and set(monitor.columns) >= {"r", "l", "t", "teleports", "gridlock", "sim_error"}
+    assert list(monitor["r"]) == pytest.approx([float(r["reward"]) for r in rows], rel=1e-5)
+    printed = capsys.readouterr().out
+    assert "training maddpg (seed 0) on tiny with" in printed and f"90 decisions, into {out}" in printed
     assert main(["evaluate", "--scenario", "tiny", "--controller", str(out / "model.zip")]) == 0
     assert "average delay" in capsys.readouterr().out
 

@@ -20,6 +20,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvStepReturn
 from supersuit.vector.sb3_vector_wrapper import SB3VecEnvWrapper
 
 from sb3_maddpg.envs.joint_env import make_parallel_env
+from sb3_maddpg.envs.network import Network
 
 
 def phase_scores_v0(env: ParallelEnv) -> ParallelEnv:
@@ -129,17 +130,18 @@ class TeamVecMonitor(VecEnvWrapper):
 
 
 def make_shared_vec_env(
-    scenario: str | None, env_kwargs: dict[str, Any], n_envs: int, seed: int, phase_scores: bool = False
+    network: str | Network | None, env_kwargs: dict[str, Any], n_envs: int, seed: int, phase_scores: bool = False
 ) -> VecEnv:
     """The SB3 VecEnv of ``n_envs`` copies of a network, one entry per intersection.
 
-    :param scenario: the catalogue scenario, or None (``env_kwargs`` then name the network's files)
+    :param network: a catalogue scenario or a :class:`~sb3_maddpg.envs.network.Network`; None:
+        ``env_kwargs`` name the network's files
     :param env_kwargs: arguments of :func:`sb3_maddpg.envs.make_parallel_env` (the same as the joint env's)
     :param n_envs: copies of the network, each in its own process when n_envs > 1
     :param seed: base seed (copy i gets seed + i)
     :param phase_scores: continuous phase scores (DDPG) instead of a Discrete phase (DQN)
     """
-    env = shared_parallel_env(make_parallel_env(scenario, **env_kwargs), phase_scores)
+    env = shared_parallel_env(make_parallel_env(network, **env_kwargs), phase_scores)
     n_agents = len(env.possible_agents)
     vec = ss.pettingzoo_env_to_vec_env_v1(env)
     # concat_vec_envs copies the (not yet started) env; n_envs > 1 runs each copy in a process of its own.

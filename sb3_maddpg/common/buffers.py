@@ -38,9 +38,9 @@ class MultiAgentReplayBuffer(ReplayBuffer):
     D_i^k of sub-policy k of agent i is the set of transitions tagged k for agent i: one storage holds
     all of them, so a joint transition is stored once however many agents and sub-policies there are.
 
-    ``add`` takes as action the joint action (one column per agent), optionally followed by one
-    sub-policy index per agent (what :class:`~sb3_maddpg.maddpg.MADDPG` passes as buffer action);
-    without them every agent is tagged sub-policy 0.
+    ``add`` takes SB3's arguments, the action being the joint action (one column per agent); it tags
+    every agent sub-policy 0, and :meth:`tag_sub_policies` then tags the transitions just added with
+    the sub-policies that ran (what :class:`~sb3_maddpg.maddpg.MADDPG` does after every step).
 
     :param buffer_size: max number of transitions
     :param observation_space: the joint (flat Box) observation space
@@ -118,19 +118,27 @@ class MultiAgentReplayBuffer(ReplayBuffer):
 
         :param obs: joint observations ``[n_envs, obs_dim]``
         :param next_obs: joint next observations ``[n_envs, obs_dim]``
-        :param action: joint actions ``[n_envs, n_agents]``, optionally followed by sub-policy indices ``[n_envs, n_agents]``
+        :param action: joint actions ``[n_envs, n_agents]``
         :param reward: team rewards ``[n_envs]``
         :param done: episode ends ``[n_envs]``
         :param infos: the env infos; ``info["agent_rewards"]`` holds the per-agent rewards
         """
         action = np.asarray(action).reshape(self.n_envs, -1)
-        if action.shape[1] not in (self.n_agents, 2 * self.n_agents):
+        if action.shape[1] != self.n_agents:
             raise ValueError(
-                f"expected {self.n_agents} actions (plus optionally {self.n_agents} sub-policy indices), got {action.shape[1]}"
+                f"expected {self.n_agents} actions (one per agent), got {action.shape[1]}: "
+                "tag the sub-policies with tag_sub_policies() after add()"
             )
-        self.sub_policies[self.pos] = action[:, self.n_agents :] if action.shape[1] > self.n_agents else 0
+        self.sub_policies[self.pos] = 0
         self.agent_rewards[self.pos] = self._agent_rewards(np.asarray(reward), infos)
-        super().add(obs, next_obs, action[:, : self.n_agents], reward, done, infos)
+        super().add(obs, next_obs, action, reward, done, infos)
+
+    def tag_sub_policies(self, sub_policies: np.ndarray) -> None:
+        """Tag the transitions of the last :meth:`add` with the sub-policy every agent ran in their episode.
+
+        :param sub_policies: ``[n_envs, n_agents]`` sub-policy indices
+        """
+        self.sub_policies[(self.pos - 1) % self.buffer_size] = sub_policies
 
     def _agent_rewards(self, reward: np.ndarray, infos: list[dict[str, Any]]) -> np.ndarray:
         if self.shared_reward:

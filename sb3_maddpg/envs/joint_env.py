@@ -10,7 +10,7 @@ import numpy as np
 
 from sb3_maddpg.common.agent_layout import AgentLayout
 from sb3_maddpg.envs.network import Network
-from sb3_maddpg.envs.scenarios import get_scenario, preset_settings
+from sb3_maddpg.envs.scenarios import preset_settings
 from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
 
 
@@ -28,7 +28,7 @@ class JointTrafficEnv(gym.Env):
     :param parallel_env: the per-intersection env to wrap
     """
 
-    metadata = {"render_modes": ["human"]}
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 4}  # a frame per decision, 4 decisions a second
 
     def __init__(self, parallel_env: TrafficSignalEnv) -> None:
         self.parallel_env = parallel_env
@@ -55,6 +55,10 @@ class JointTrafficEnv(gym.Env):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
         obs, agent_rewards, done, step_info = self.parallel_env.step_joint(action)
         return obs, float(agent_rewards.sum()), False, done, {"agent_rewards": agent_rewards, **step_info}
+
+    def render(self) -> np.ndarray | None:
+        """The network's current frame (``render_mode="rgb_array"``); see :meth:`TrafficSignalEnv.render`."""
+        return self.parallel_env.render()
 
     @property
     def sim_errors(self) -> int:
@@ -89,8 +93,8 @@ def make_parallel_env(
     :param kwargs: further TrafficSignalEnv arguments; they override the scenario and preset
     """
     network = Network.of(scenario, net_file=net_file, route_file=route_file, sumocfg=sumocfg, tls_ids=tls_ids)
-    if network.scenario is not None:
-        base = get_scenario(network.scenario).env_kwargs(preset)
+    if network.entry is not None:
+        base = network.entry.env_kwargs(preset)
     else:
         base = {**preset_settings(preset or "paper"), "name": network.label}
     return TrafficSignalEnv(**{**base, **network.env_kwargs(), **kwargs})

@@ -20,12 +20,12 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from sb3_maddpg.envs.errors import ScenarioError
-from sb3_maddpg.envs.scenarios import get_scenario, read_sumocfg, sumocfg_additionals
+from sb3_maddpg.envs.scenarios import Scenario, get_scenario, read_sumocfg, sumocfg_additionals
 
 # make_env's arguments that name the network (the rest are env settings).
 NETWORK_KEYS = ("net_file", "route_file", "sumocfg", "tls_ids")
@@ -88,6 +88,8 @@ class Network:
     route_files: tuple[Path, ...] = ()
     sumocfg: Path | None = None
     tls_ids: tuple[str, ...] | None = None
+    #: the catalogue entry of ``scenario``, looked up once, when the Network is made (None for your files)
+    entry: Scenario | None = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for name in ("net_file", "sumocfg"):
@@ -109,7 +111,7 @@ class Network:
         if self.net_file is not None and not self.route_files:
             raise ScenarioError(f"net_file {self.net_file} needs its demand: give route_file too")
         if self.scenario is not None:
-            get_scenario(self.scenario)  # an unknown name fails here, with a suggestion
+            object.__setattr__(self, "entry", get_scenario(self.scenario))  # an unknown name fails here, with a suggestion
 
     @classmethod
     def of(cls, value: str | Network | None, **files: Any) -> Network:
@@ -177,8 +179,8 @@ class Network:
     def files(self) -> list[tuple[str, Path]]:
         """(role, path) of every file the network is read from: ``sumocfg``, ``net``, a sumocfg's
         ``additional`` files, then each ``route``."""
-        if self.scenario is not None:
-            sc = get_scenario(self.scenario)
+        if self.entry is not None:
+            sc = self.entry
             return [("net", sc.net_file), *(("route", p) for p in (self.route_files or sc.route_files))]
         if self.sumocfg is not None:
             if not self.sumocfg.is_file():

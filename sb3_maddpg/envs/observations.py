@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from gymnasium import spaces
 
-from sb3_maddpg.envs.signals import SignalLayout
+from sb3_maddpg.envs.signals import TrafficLight
 
 WAIT_SCALE_S = 300.0
 OBSERVATIONS = ("lanes", "paper")
@@ -33,56 +33,59 @@ class LaneReadings:
     :param halting: halting vehicles (speed < 0.1 m/s) on each lane (queue)
     :param waiting: sum of the waiting times of the vehicles on each lane (s)
     :param first_wait: waiting time of the front vehicle of each lane (s)
+    :param co2: CO2 emitted by the vehicles on each lane in the last simulation second (mg/s); read
+        only for the ``"co2"`` reward, else None
     """
 
     vehicles: np.ndarray
     halting: np.ndarray
     waiting: np.ndarray
     first_wait: np.ndarray
+    co2: np.ndarray | None = None
 
 
-def observation_size(kind: str, layout: SignalLayout) -> int:
+def observation_size(kind: str, light: TrafficLight) -> int:
     """Size of one agent's observation.
 
     :param kind: ``"paper"`` or ``"lanes"``
-    :param layout: the agent's traffic light
+    :param light: the agent's traffic light
     """
     if kind == "paper":
         return 2
-    return 3 * len(layout.in_lanes) + layout.n_phases + 1
+    return 3 * len(light.in_lanes) + light.n_phases + 1
 
 
-def observation_space(kind: str, layout: SignalLayout) -> spaces.Box:
+def observation_space(kind: str, light: TrafficLight) -> spaces.Box:
     """The Box an agent's observations lie in.
 
     :param kind: ``"paper"`` or ``"lanes"``
-    :param layout: the agent's traffic light
+    :param light: the agent's traffic light
     """
-    return spaces.Box(0.0, 1.0, shape=(observation_size(kind, layout),), dtype=np.float32)
+    return spaces.Box(0.0, 1.0, shape=(observation_size(kind, light),), dtype=np.float32)
 
 
 class ObservationFunction:
     """Computes all agents' observations at once, as one joint vector in agent order.
 
     :param kind: ``"paper"`` or ``"lanes"``
-    :param layouts: the agents' traffic lights
+    :param lights: the agents' traffic lights
     :param in_lanes: per agent, indices of its incoming lanes in the readings
     :param n_lanes: number of lanes in the readings
     """
 
-    def __init__(self, kind: str, layouts: Sequence[SignalLayout], in_lanes: Sequence[np.ndarray], n_lanes: int) -> None:
+    def __init__(self, kind: str, lights: Sequence[TrafficLight], in_lanes: Sequence[np.ndarray], n_lanes: int) -> None:
         self.kind = kind
-        self.sizes = [observation_size(kind, s) for s in layouts]
+        self.sizes = [observation_size(kind, s) for s in lights]
         bounds = np.cumsum([0, *self.sizes])
         self.slices = [slice(int(a), int(b)) for a, b in itertools.pairwise(bounds)]
         self._capacity = np.ones(n_lanes)
-        for s, idx in zip(layouts, in_lanes):
+        for s, idx in zip(lights, in_lanes):
             self._capacity[idx] = s.lane_capacity
         self._in_cat = np.concatenate(in_lanes)
         self._starts = np.cumsum([0, *[len(i) for i in in_lanes[:-1]]])
         self._n_in = np.array([len(i) for i in in_lanes], dtype=np.float64)
         self._capacity_sum = np.add.reduceat(self._capacity[self._in_cat], self._starts)
-        n_phases = [s.n_phases for s in layouts]
+        n_phases = [s.n_phases for s in lights]
         self._phase_offset = np.cumsum([0, *n_phases[:-1]])
         # For "lanes": the joint vector gathers from [first_wait | volume | queue | phase one-hots | flags].
         phase_base, flag_base = 3 * n_lanes, 3 * n_lanes + sum(n_phases)
@@ -92,7 +95,7 @@ class ObservationFunction:
                 for i, (idx, off, p) in enumerate(zip(in_lanes, self._phase_offset, n_phases))
             ]
         ).astype(int)
-        self._features = np.zeros(flag_base + len(layouts))
+        self._features = np.zeros(flag_base + len(lights))
 
     def __call__(self, readings: LaneReadings, phases: np.ndarray, can_switch: np.ndarray) -> np.ndarray:
         """The joint observation.

@@ -8,6 +8,8 @@
 - ``"pressure"``: vehicles on the outgoing lanes minus vehicles on the incoming lanes.
 - ``"diff-waiting-time"``: the decrease of the incoming lanes' summed waiting time since the last
   decision, in units of 100 s (sumo-rl's default reward, on lane waiting times).
+- ``"co2"``: minus the CO2 that the vehicles on the incoming lanes emitted in the last simulation
+  second (g/s; SUMO's HBEFA model of their vehicle types): idling and stop-and-go cost the most.
 
 Every reward is multiplied by ``reward_scale`` (the paper's r_c).
 """
@@ -22,9 +24,9 @@ import numpy as np
 
 from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.envs.observations import LaneReadings
-from sb3_maddpg.envs.signals import SignalLayout
+from sb3_maddpg.envs.signals import TrafficLight
 
-REWARDS = ("paper", "queue", "pressure", "diff-waiting-time")
+REWARDS = ("paper", "queue", "pressure", "diff-waiting-time", "co2")
 PAPER_DEFAULTS = {"a1": 1.0, "b1": 0.01, "a2": 0.5, "b2": 0.5}
 
 
@@ -50,28 +52,28 @@ def check_paper_weights(a1: float, b1: float, a2: float, b2: float) -> None:
         raise ScenarioError(f"reward weights a2 + b2 = {a2 + b2:g}: the paper requires a2 + b2 = 1")
 
 
-def lane_priorities(layouts: Sequence[SignalLayout], priority_lanes: Mapping[str, Sequence[str]] | None) -> list[np.ndarray]:
+def lane_priorities(lights: Sequence[TrafficLight], priority_lanes: Mapping[str, Sequence[str]] | None) -> list[np.ndarray]:
     """For each light, a boolean mask over its incoming lanes marking the priority lanes Lp.
 
-    :param layouts: the lights, in agent order
+    :param lights: the lights, in agent order
     :param priority_lanes: traffic light id -> lane or edge ids of its priority approaches
     """
-    masks = [np.zeros(len(layout.in_lanes), dtype=bool) for layout in layouts]
-    by_id = {layout.tls_id: i for i, layout in enumerate(layouts)}
+    masks = [np.zeros(len(light.in_lanes), dtype=bool) for light in lights]
+    by_id = {light.tls_id: i for i, light in enumerate(lights)}
     for tls_id, ids in (priority_lanes or {}).items():
         if tls_id not in by_id:
             raise ScenarioError(f"priority_lanes names traffic light {tls_id!r}, which is not in the network's agents")
-        layout = layouts[by_id[tls_id]]
+        light = lights[by_id[tls_id]]
         if isinstance(ids, str):
             ids = [ids]
         for lane_or_edge in ids:
             hits = [
-                i for i, lane in enumerate(layout.in_lanes) if lane == lane_or_edge or lane.rsplit("_", 1)[0] == lane_or_edge
+                i for i, lane in enumerate(light.in_lanes) if lane == lane_or_edge or lane.rsplit("_", 1)[0] == lane_or_edge
             ]
             if not hits:
                 raise ScenarioError(
                     f"priority lane {lane_or_edge!r} is not an incoming lane or edge of traffic light {tls_id!r} "
-                    f"(its incoming lanes: {', '.join(layout.in_lanes)})"
+                    f"(its incoming lanes: {', '.join(light.in_lanes)})"
                 )
             masks[by_id[tls_id]][hits] = True
     return masks
@@ -139,6 +141,8 @@ class RewardFunction:
             r = -self._per_agent(readings.halting)
         elif self.kind == "pressure":
             r = np.add.reduceat(readings.vehicles[self._out_cat], self._out_starts) - self._per_agent(readings.vehicles)
+        elif self.kind == "co2":
+            r = -self._per_agent(readings.co2) / 1000.0  # mg/s -> g/s
         else:
             wait = self._per_agent(readings.waiting)
             r = (self._last_wait - wait) / 100.0

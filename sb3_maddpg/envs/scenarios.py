@@ -70,6 +70,14 @@ class Scenario:
             **self.preset_overrides.get(preset, {}),
         }
 
+    def settings(self, preset: str | None = None) -> dict[str, Any]:
+        """The env settings of :meth:`env_kwargs` without the files, and the preset (see :func:`catalogue_settings`).
+
+        :param preset: ``"paper"``, ``"resco"``, or None for the scenario's own default
+        """
+        settings = {k: v for k, v in self.env_kwargs(preset).items() if k not in ("net_file", "route_file", "name")}
+        return {"preset": preset or self.preset, **settings}
+
 
 def catalogue_settings(name: str | None, preset: str | None = None) -> dict[str, Any]:
     """The env settings the catalogue gives a scenario under a preset, without its files: what a run
@@ -79,11 +87,7 @@ def catalogue_settings(name: str | None, preset: str | None = None) -> dict[str,
     :param name: the catalogue scenario, or None (your own files: {})
     :param preset: ``"paper"``, ``"resco"``, or None for the scenario's own default
     """
-    if name is None:
-        return {}
-    scenario = get_scenario(name)
-    settings = {k: v for k, v in scenario.env_kwargs(preset).items() if k not in ("net_file", "route_file", "name")}
-    return {"preset": preset or scenario.preset, **settings}
+    return get_scenario(name).settings(preset) if name is not None else {}
 
 
 def trained_settings(
@@ -225,6 +229,61 @@ def planned_vehicles(route_files: Sequence[Path], begin: float, end: float) -> d
     :param end: end of the window (s)
     """
     return {vid: t for tag, vid, t, _ in route_departures(route_files) if tag in ("vehicle", "trip") and begin <= t < end}
+
+
+Route = tuple[str, ...] | str  # a route's edges, or the id of a route (or route distribution) named elsewhere
+
+
+def _route_of(el: ET.Element) -> Route | None:
+    """The route of a vehicle or trip element: its ``route=`` reference, its own ``<route>`` (a
+    ``<routeDistribution>``'s first), or its ``from``/``via``/``to`` edges (a trip's route is SUMO's
+    to choose: only these are known)."""
+    if el.get("route"):
+        return el.get("route")
+    child = el.find("route")
+    if child is None and (dist := el.find("routeDistribution")) is not None:
+        child = dist.find("route")
+    if child is not None:
+        return child.get("refId") or tuple(child.get("edges", "").split())
+    edges = (el.get("from"), *el.get("via", "").split(), el.get("to"))
+    return tuple(e for e in edges if e) or None
+
+
+@functools.cache
+def _read_routes(path: Path, mtime: float) -> tuple[dict[str, Route], dict[str, Route]]:
+    """The named routes (a distribution by its first route) and the route of each vehicle and trip of a route file."""
+    root = _parse_xml(path, "route file")
+    named: dict[str, Route] = {}
+    vehicles: dict[str, Route] = {}
+    for el in root:
+        if el.tag == "route" and el.get("id"):
+            named[el.get("id")] = tuple(el.get("edges", "").split())
+        elif el.tag == "routeDistribution" and el.get("id") and (first := el.find("route")) is not None:
+            named[el.get("id")] = first.get("refId") or tuple(first.get("edges", "").split())
+            named.update({r.get("id"): tuple(r.get("edges", "").split()) for r in el.iter("route") if r.get("id")})
+        elif el.tag in ("vehicle", "trip") and (route := _route_of(el)) is not None:
+            vehicles[el.get("id", "")] = route
+    return named, vehicles
+
+
+def planned_routes(route_files: Sequence[Path]) -> dict[str, tuple[str, ...]]:
+    """The edges of every vehicle and trip of the route files, as planned (flows are not expanded; a trip
+    has only its from/via/to edges, SUMO routes it when it enters).
+
+    :param route_files: the demand files
+    """
+    named: dict[str, Route] = {}
+    vehicles: dict[str, Route] = {}
+    for path in route_files:
+        file_named, file_vehicles = _read_routes(path, path.stat().st_mtime if path.is_file() else 0.0)
+        named.update(file_named)  # a route may be defined in another file than the vehicles that use it
+        vehicles.update(file_vehicles)
+    resolved = {}
+    for vid, route in vehicles.items():
+        for _ in range(3):  # a reference, to a distribution, to a route of it
+            route = named.get(route, ()) if isinstance(route, str) else route
+        resolved[vid] = route if isinstance(route, tuple) else ()
+    return resolved
 
 
 def check_sumo_files(net_file: Path, route_files: Sequence[Path], begin: float, end: float) -> None:

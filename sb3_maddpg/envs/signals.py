@@ -34,7 +34,7 @@ def yellow_state(from_state: str, to_state: str) -> str:
 
 
 @dataclass(frozen=True)
-class SignalLayout:
+class TrafficLight:
     """What an agent controls: one traffic light's green phases, lanes and movements.
 
     :param tls_id: SUMO's traffic light id
@@ -58,7 +58,7 @@ class SignalLayout:
         return len(self.green_states)
 
     @classmethod
-    def from_sumo(cls, api: Any, tls_id: str) -> SignalLayout:
+    def from_sumo(cls, api: Any, tls_id: str) -> TrafficLight:
         """Read a traffic light's structure from a running simulation.
 
         :param api: the libsumo module or a traci connection
@@ -108,22 +108,22 @@ def lane_capacity(api: Any, lanes: Sequence[str], read: Mapping[str, Sequence[st
     return np.array([max(length / VEHICLE_SPACE_M, 1.0) for length in lengths], dtype=np.float32)
 
 
-def neighbour_lights(api: Any, layouts: tuple[SignalLayout, ...], max_hops: int = 3) -> tuple[tuple[int, ...], ...]:
+def neighbour_lights(api: Any, lights: tuple[TrafficLight, ...], max_hops: int = 3) -> tuple[tuple[int, ...], ...]:
     """For each light, the lights it feeds or is fed by: traffic leaving one reaches the other's
     incoming lanes within ``max_hops`` lanes, through junctions without a light of their own.
 
     :param api: a started simulation's API (libsumo or a traci connection)
-    :param layouts: the lights, in agent order
+    :param lights: the lights, in agent order
     :param max_hops: lanes followed downstream from a light's outgoing lanes
     :return: per light, the indices of its neighbours (sorted; itself excluded)
     """
     owners: dict[str, set[int]] = {}
-    for j, layout in enumerate(layouts):
-        for lane in layout.in_lanes:
+    for j, light in enumerate(lights):
+        for lane in light.in_lanes:
             owners.setdefault(lane, set()).add(j)
-    near: list[set[int]] = [set() for _ in layouts]
-    for i, layout in enumerate(layouts):
-        frontier, seen = set(layout.out_lanes), set(layout.out_lanes)
+    near: list[set[int]] = [set() for _ in lights]
+    for i, light in enumerate(lights):
+        frontier, seen = set(light.out_lanes), set(light.out_lanes)
         for hop in range(max_hops):
             following: set[str] = set()
             for lane in frontier:
@@ -140,17 +140,17 @@ def neighbour_lights(api: Any, layouts: tuple[SignalLayout, ...], max_hops: int 
 
 
 def neighbour_directions(
-    api: Any, layouts: tuple[SignalLayout, ...], neighbours: tuple[tuple[int, ...], ...]
+    api: Any, lights: tuple[TrafficLight, ...], neighbours: tuple[tuple[int, ...], ...]
 ) -> tuple[tuple[int, ...], ...]:
     """The compass slot of each light's neighbours (:func:`compass_slots`), a light's position being
     the mean end point of its incoming lanes (where they meet the junction).
 
     :param api: a started simulation's API (libsumo or a traci connection)
-    :param layouts: the lights, in agent order
+    :param lights: the lights, in agent order
     :param neighbours: per light, the indices of its neighbours (:func:`neighbour_lights`)
     :return: per light, one slot per neighbour, in the order of ``neighbours``
     """
-    positions = np.array([np.mean([api.lane.getShape(lane)[-1] for lane in layout.in_lanes], axis=0) for layout in layouts])
+    positions = np.array([np.mean([api.lane.getShape(lane)[-1] for lane in light.in_lanes], axis=0) for light in lights])
     return compass_slots(positions, neighbours)
 
 
@@ -209,7 +209,7 @@ def extend_lane(
     return tuple(order)
 
 
-def approach_lanes(api: Any, layouts: tuple[SignalLayout, ...], reach: float) -> dict[str, tuple[str, ...]]:
+def approach_lanes(api: Any, lights: tuple[TrafficLight, ...], reach: float) -> dict[str, tuple[str, ...]]:
     """The lanes each light reads for each of its lanes: an incoming lane with the lanes upstream of
     it, an outgoing lane with the lanes downstream, through junctions without a light, until
     ``reach`` metres from the junction are covered (:func:`extend_lane`).
@@ -218,12 +218,12 @@ def approach_lanes(api: Any, layouts: tuple[SignalLayout, ...], reach: float) ->
     under 24 m, some 1 m): a queue that backs up beyond one stays invisible to the light otherwise.
 
     :param api: a started simulation's API (libsumo or a traci connection)
-    :param layouts: the lights
+    :param lights: the lights
     :param reach: metres (0: every lane alone)
     :return: each incoming and outgoing lane of the lights -> the lanes read for it, itself first
     """
-    ins = {lane for layout in layouts for lane in layout.in_lanes}
-    outs = {lane for layout in layouts for lane in layout.out_lanes}
+    ins = {lane for light in lights for lane in light.in_lanes}
+    outs = {lane for light in lights for lane in light.out_lanes}
     if reach <= 0:
         return {lane: (lane,) for lane in (*ins, *outs)}
     signalized = {  # incoming lanes of every light, agents or not: their links are signalized

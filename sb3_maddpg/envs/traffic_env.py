@@ -17,10 +17,11 @@ from pettingzoo import ParallelEnv
 
 from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWarning
 from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction, observation_space
+from sb3_maddpg.envs.render import NetworkRenderer, check_display
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
 from sb3_maddpg.envs.signals import (
-    SignalLayout,
+    TrafficLight,
     approach_lanes,
     lane_capacity,
     neighbour_directions,
@@ -29,11 +30,12 @@ from sb3_maddpg.envs.signals import (
 )
 from sb3_maddpg.envs.sumo import SIMULATION_FAILURES, Simulation, libsumo_in_use
 
-VEH_NUMBER, VEH_HALTING, WAITING_TIME = 0x10, 0x14, 0x7A  # lane variables (traci constants)
+VEH_NUMBER, VEH_HALTING, WAITING_TIME, CO2_EMISSION = 0x10, 0x14, 0x7A, 0x60  # lane variables (traci constants)
 LANE_GETTERS = {
     VEH_NUMBER: "getLastStepVehicleNumber",
     VEH_HALTING: "getLastStepHaltingNumber",
     WAITING_TIME: "getWaitingTime",
+    CO2_EMISSION: "getCO2Emission",
 }
 SIGNAL_CONTROL = ("agents", "program")
 ON_SIM_ERROR = ("raise", "restart")
@@ -64,7 +66,7 @@ def _structure_args(args: list[str]) -> tuple[str, ...]:
 @functools.cache
 def _read_signals(
     args: tuple[str, ...], backend: str, name: str, reach: float, tls_ids: tuple[str, ...] | None = None
-) -> tuple[tuple[SignalLayout, ...], tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...], dict[str, tuple[str, ...]]]:
+) -> tuple[tuple[TrafficLight, ...], tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...], dict[str, tuple[str, ...]]]:
     """Every agent light's structure (all lights, or ``tls_ids``), which of them neighbour which and in
     which direction, and the lanes read for each of theirs (read once with a short simulation)."""
     # A probe must not replace a running libsumo simulation of this process: use a subprocess then.
@@ -76,13 +78,13 @@ def _read_signals(
             raise ScenarioError(f"{name} has no traffic lights: nothing to control")
         if tls_ids is not None:
             _check_tls_ids(api, name, tls_ids, every)
-        layouts = tuple(SignalLayout.from_sumo(api, tls) for tls in (sorted(tls_ids) if tls_ids else every))
-        neighbours = neighbour_lights(api, layouts)
-        slots = neighbour_directions(api, layouts, neighbours)
-        read = approach_lanes(api, layouts, reach)
+        lights = tuple(TrafficLight.from_sumo(api, tls) for tls in (sorted(tls_ids) if tls_ids else every))
+        neighbours = neighbour_lights(api, lights)
+        slots = neighbour_directions(api, lights, neighbours)
+        read = approach_lanes(api, lights, reach)
         if reach > 0:
-            layouts = tuple(dataclasses.replace(s, lane_capacity=lane_capacity(api, s.in_lanes, read)) for s in layouts)
-        return layouts, neighbours, slots, read
+            lights = tuple(dataclasses.replace(s, lane_capacity=lane_capacity(api, s.in_lanes, read)) for s in lights)
+        return lights, neighbours, slots, read
     finally:
         sim.close()
 
@@ -126,14 +128,17 @@ class TrafficSignalEnv(ParallelEnv):
         long gets its next green phase instead (a safety rule of real controllers; it keeps a
         light from starving its other approaches into a deadlock); None: no limit
     :param observation: ``"lanes"`` (per-lane state) or ``"paper"`` (the paper's two-value state)
-    :param reward: ``"paper"``, ``"queue"``, ``"pressure"`` or ``"diff-waiting-time"``
+    :param reward: ``"paper"``, ``"queue"``, ``"pressure"``, ``"diff-waiting-time"`` or ``"co2"``
+        (:mod:`sb3_maddpg.envs.rewards`)
     :param reward_weights: the paper reward's a1, b1, a2, b2
     :param priority_lanes: traffic light id -> lane or edge ids of priority approaches (paper's Lp)
     :param reward_scale: multiplies every reward (the paper's r_c)
     :param signal_control: ``"agents"`` (actions set the signals) or ``"program"`` (the network's own
         fixed-time programs run and actions are ignored: the fixed-time baseline)
     :param backend: ``"libsumo"`` (fast, one simulation per process) or ``"traci"``
-    :param render_mode: ``"human"`` runs sumo-gui (needs backend="traci")
+    :param render_mode: ``"rgb_array"``: :meth:`render` returns a frame of the network drawn from its
+        geometry (lanes coloured by queue, signal states, vehicles; no display needed);
+        ``"human"``: sumo-gui shows the simulation (through traci, chosen for it; needs a display)
     :param sumo_seed: SUMO's random seed for every episode; None draws one per episode from the
         env's generator (seeded by ``reset(seed=...)``, which also uses its seed for that episode)
     :param time_to_teleport: SUMO's --time-to-teleport (s): a vehicle that has not moved for that long
@@ -149,7 +154,8 @@ class TrafficSignalEnv(ParallelEnv):
         :class:`SimulationWarning`) once vehicles are in the network but none has moved (speed above
         0.1 m/s) for this many simulation seconds, checked at every decision; None never cuts off
     :param record_queues: record the mean queue over the controlled lanes every simulation second
-        (``queue_history``), for evaluation
+        (``queue_history``) and each controlled lane's queue (``lane_queue_history``, lanes
+        ``controlled_lanes``), for evaluation
     :param sumo_args: further SUMO options, e.g. output files
     :param on_sim_error: what a step does when SUMO fails or dies mid-episode: ``"raise"`` a
         :class:`SimulationError` naming the scenario, simulation time and SUMO's message, or
@@ -163,7 +169,7 @@ class TrafficSignalEnv(ParallelEnv):
     ``gridlock`` or ``sim_error``.
     """
 
-    metadata = {"name": "sb3_maddpg_traffic_v0", "render_modes": ["human"], "is_parallelizable": True}
+    metadata = {"name": "sb3_maddpg_traffic_v0", "render_modes": ["human", "rgb_array"], "is_parallelizable": True}
 
     def __init__(
         self,
@@ -207,8 +213,13 @@ class TrafficSignalEnv(ParallelEnv):
             raise ScenarioError(f"unknown observation {observation!r}: use one of {', '.join(OBSERVATIONS)}")
         if signal_control not in SIGNAL_CONTROL:
             raise ScenarioError(f"unknown signal_control {signal_control!r}: use one of {', '.join(SIGNAL_CONTROL)}")
-        if render_mode not in (None, "human"):
-            raise ScenarioError(f"unsupported render_mode {render_mode!r}: use None or 'human' (sumo-gui)")
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ScenarioError(
+                f"unsupported render_mode {render_mode!r}: use None, 'rgb_array' (frames, no display) or 'human' (sumo-gui)"
+            )
+        if render_mode == "human":
+            check_display()
+            backend = "traci"  # libsumo has no GUI
         if on_sim_error not in ON_SIM_ERROR:
             raise ScenarioError(f"unknown on_sim_error {on_sim_error!r}: use one of {', '.join(map(repr, ON_SIM_ERROR))}")
         time_to_teleport = _positive_int("time_to_teleport", time_to_teleport, -1)
@@ -222,6 +233,9 @@ class TrafficSignalEnv(ParallelEnv):
         self.signal_control = signal_control
         self.backend = backend
         self.render_mode = render_mode
+        self.render_title = ""  # what rgb_array frames name (the controller), set by whoever drives the env
+        self._net_file = net
+        self._renderer: NetworkRenderer | None = None
         self.sumo_seed = sumo_seed
         self.record_queues = record_queues
         self.on_sim_error = on_sim_error
@@ -274,6 +288,8 @@ class TrafficSignalEnv(ParallelEnv):
         self._sim: Simulation | None = None
         self._rng = np.random.default_rng(sumo_seed)
         self.queue_history: list[float] = []
+        self.lane_queue_history: list[np.ndarray] = []  # per second, the halting vehicles of each controlled lane
+        self.controlled_lanes: tuple[str, ...] = tuple(lanes[i] for i in self._controlled)
         self.episode_seed: int | None = None
         self.last_readings: LaneReadings | None = None
         self._last_time: float | None = None  # simulation time of the last good state (None: not started)
@@ -383,7 +399,7 @@ class TrafficSignalEnv(ParallelEnv):
         except SIMULATION_FAILURES as exc:
             raise self._failure(exc) from None
         self.reward_fn.reset(readings)
-        self.queue_history = []
+        self.queue_history, self.lane_queue_history = [], []
         self._teleports, self._still_since = 0, None
         self.agents = list(self.possible_agents)
         self._last_obs = self._observe(readings, self._last_time)
@@ -435,8 +451,18 @@ class TrafficSignalEnv(ParallelEnv):
             self.agents = []
         return obs, rewards, done, info
 
-    def render(self) -> None:
-        """sumo-gui renders by itself when ``render_mode="human"``."""
+    def render(self) -> np.ndarray | None:
+        """With ``render_mode="rgb_array"``, a ``(640, 640, 3)`` uint8 frame of the running simulation.
+
+        sumo-gui renders by itself when ``render_mode="human"``; without a render mode there is nothing to draw.
+        """
+        if self.render_mode != "rgb_array":
+            return None
+        if self._renderer is None:
+            queue_lanes = list(dict.fromkeys(lane for s in self.signals for lane in s.in_lanes))
+            self._renderer = NetworkRenderer(self._net_file, self.possible_agents, queue_lanes)
+        self._renderer.title = self.render_title
+        return self._renderer.frame(self._api, self.sim_time)
 
     def close(self) -> None:
         """Close the simulation (idempotent); SUMO writes its output files now."""
@@ -544,7 +570,9 @@ class TrafficSignalEnv(ParallelEnv):
                 self._green_since[i] = t
             if self.record_queues:
                 (halting,) = self._lane_values(VEH_HALTING)
-                self.queue_history.append(float(halting[self._controlled].mean()))
+                controlled = halting[self._controlled]
+                self.queue_history.append(float(controlled.mean()))
+                self.lane_queue_history.append(controlled)
         if self.signal_control == "program":
             self._read_program_phases()
 
@@ -571,6 +599,7 @@ class TrafficSignalEnv(ParallelEnv):
     def _read_lanes(self) -> LaneReadings:
         api, raw = self._api, self._raw_lanes
         vehicles, halting, waiting = self._lane_values(VEH_NUMBER, VEH_HALTING, WAITING_TIME)
+        co2 = self._lane_values(CO2_EMISSION)[0] if self.reward_fn.kind == "co2" else None  # read only when used
         first_wait = np.zeros(len(raw))
         # Only a halting vehicle has a waiting time, so lanes without one need no look-up.
         for i in np.flatnonzero(halting):
@@ -580,7 +609,8 @@ class TrafficSignalEnv(ParallelEnv):
             members, starts = self._members, self._member_starts
             vehicles, halting, waiting = (np.add.reduceat(v[members], starts) for v in (vehicles, halting, waiting))
             first_wait = np.maximum.reduceat(first_wait[members], starts)
-        self.last_readings = LaneReadings(vehicles, halting, waiting, first_wait)
+            co2 = None if co2 is None else np.add.reduceat(co2[members], starts)
+        self.last_readings = LaneReadings(vehicles, halting, waiting, first_wait, co2)
         return self.last_readings
 
     def _can_switch(self, now: float) -> np.ndarray:
@@ -594,3 +624,8 @@ class TrafficSignalEnv(ParallelEnv):
         """The vehicles that are due but could not enter the network yet, with their delay so far (s)."""
         api = self._api
         return {v: float(api.vehicle.getDepartDelay(v)) for v in api.simulation.getPendingVehicles()}
+
+    def pending_routes(self) -> dict[str, tuple[str, ...]]:
+        """The edges SUMO routed each vehicle still waiting to enter along (a trip is routed at its first try)."""
+        api = self._api
+        return {v: tuple(api.vehicle.getRoute(v)) for v in api.simulation.getPendingVehicles()}

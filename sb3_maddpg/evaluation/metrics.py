@@ -11,6 +11,10 @@ Definitions (also in the README):
 - ``queue_mean``: halting vehicles (speed < 0.1 m/s) per controlled incoming lane, averaged over the
   lanes and over every simulation second (veh).
 - ``teleports``: SUMO's teleport count (statistic output).
+- ``co2_g_per_veh``, ``fuel_ml_per_veh``, ``nox_mg_per_veh``: the CO2 (g), fuel (ml) and NOx (mg)
+  that SUMO's emission device (HBEFA classes of the vehicle types) reports in tripinfo's
+  ``emissions`` element, summed over the vehicles that entered the network, unfinished trips
+  included, per such vehicle.
 - ``series``: per minute of the episode: vehicles arrived, cumulative arrived, mean queue, and the
   mean delay of the vehicles that arrived in that minute.
 """
@@ -26,6 +30,8 @@ from typing import Any
 import numpy as np
 
 TRIP_FIELDS = ("depart", "departDelay", "arrival", "duration", "timeLoss", "waitingTime")
+# tripinfo's <emissions> attributes (mg, fuel in ml with --emissions.volumetric-fuel) -> metric, unit factor
+EMISSIONS = {"CO2_abs": ("co2_g_per_veh", 1e-3), "fuel_abs": ("fuel_ml_per_veh", 1.0), "NOx_abs": ("nox_mg_per_veh", 1.0)}
 
 
 def _parse(path: Path) -> ET.ElementTree:
@@ -43,7 +49,14 @@ def read_tripinfo(path: Path) -> dict[str, np.ndarray]:
     trips = list(_parse(path).getroot().iter("tripinfo"))
     table = np.array([[float(t.get(f, "nan")) for f in TRIP_FIELDS] for t in trips], dtype=np.float64)
     table = table.reshape(-1, len(TRIP_FIELDS))
-    return {"id": np.array([t.get("id") for t in trips], dtype=object), **{f: table[:, i] for i, f in enumerate(TRIP_FIELDS)}}
+    emitted = [t.find("emissions") for t in trips]
+    emissions = np.array([[float(e.get(f, "nan")) if e is not None else np.nan for f in EMISSIONS] for e in emitted])
+    emissions = emissions.reshape(-1, len(EMISSIONS))
+    return {
+        "id": np.array([t.get("id") for t in trips], dtype=object),
+        **{f: table[:, i] for i, f in enumerate(TRIP_FIELDS)},
+        **{f: emissions[:, i] for i, f in enumerate(EMISSIONS)},
+    }
 
 
 def read_teleports(path: Path) -> int:
@@ -93,6 +106,11 @@ def episode_metrics(
         }
         for m in range(minutes)
     ]
+    emissions = {
+        metric: _mean(trips[field]) * factor
+        for field, (metric, factor) in EMISSIONS.items()
+        if field in trips and not np.isnan(trips[field]).any()  # the emission device was on for every vehicle
+    }
     return {
         "trips_completed": int(arrived.sum()),
         "vehicles": len(delays),
@@ -102,5 +120,6 @@ def episode_metrics(
         "waiting_mean": _mean(trips["waitingTime"]),
         "queue_mean": _mean(queue),
         "teleports": int(teleports),
+        **emissions,
         "series": series,
     }

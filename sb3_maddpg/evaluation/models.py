@@ -9,10 +9,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from sb3_maddpg.algos import algo_spec
 from sb3_maddpg.envs.network import Network, sha256
 from sb3_maddpg.envs.scenarios import trained_settings
 from sb3_maddpg.runs import load_run_config, run_network
-from sb3_maddpg.training import algo_spec
 
 WINDOW_KEYS = ("begin", "end")  # settings in the time base of the network they were given for
 

@@ -17,6 +17,7 @@ import yaml
 from sb3_maddpg.common.utils import data_dir, write_text_atomic
 from sb3_maddpg.envs.errors import ScenarioError
 from sb3_maddpg.envs.scenarios import trained_settings
+from sb3_maddpg.runs import load_run_config, versions
 
 PREFIX = "pretrained:"
 ALGOS = ("maddpg",)
@@ -111,7 +112,6 @@ def export_pretrained(models: dict[int, Path], scenario: str, dest: str | Path |
     """
     from sb3_maddpg.maddpg import MADDPG
     from sb3_maddpg.maddpg.actors import MADDPGActors
-    from sb3_maddpg.runs import load_run_config, versions
 
     folder = Path(dest or pretrained_dir()) / scenario
     folder.mkdir(parents=True, exist_ok=True)

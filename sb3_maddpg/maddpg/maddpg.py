@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import dataclasses
 import io
-import numbers
 import pathlib
 import zipfile
-from collections.abc import Collection
+from collections.abc import Mapping
 from typing import Any, ClassVar, TypeVar
 
 import numpy as np
@@ -24,21 +23,13 @@ from stable_baselines3.common.utils import LinearSchedule, get_parameters_by_nam
 from sb3_maddpg.common.agent_layout import AgentLayout, get_agent_layout
 from sb3_maddpg.common.buffers import MultiAgentReplayBuffer, MultiAgentReplayBufferSamples
 from sb3_maddpg.common.torch_layers import clip_grad_norm_per_network
-from sb3_maddpg.maddpg.policies import MADDPGPolicy, MlpPolicy, straight_through_gumbel_softmax
+from sb3_maddpg.maddpg.critic_inputs import critic_input_class
+from sb3_maddpg.maddpg.model_file import check_saved_spaces, incomplete_model, saved_data
+from sb3_maddpg.maddpg.objectives import ACTOR_OBJECTIVES, CRITIC_LOSSES, LOGIT_REGULARIZATION, OTHER_ACTIONS, logit_penalty
+from sb3_maddpg.maddpg.policies import MADDPGPolicy, MlpPolicy
+from sb3_maddpg.maddpg.settings import ActorUpdate, CriticUpdate, Exploration, settings_of, upgrade_flat_settings
 
 SelfMADDPG = TypeVar("SelfMADDPG", bound="MADDPG")
-
-CRITIC_LOSSES = {"mse": F.mse_loss, "huber": F.smooth_l1_loss}
-ROLLOUT_ACTIONS = ("sample", "greedy")
-ACTOR_GRADIENTS = ("gumbel", "expected")
-OTHER_ACTIONS = ("buffer", "policy")
-# Penalty on the squared actor logits, as openai/maddpg and EPyMARL: keeps the softmax from saturating
-LOGIT_REGULARIZATION = 1e-3
-
-
-def _check_choice(name: str, value: Any, choices: Collection[str]) -> None:
-    if value not in choices:
-        raise ValueError(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
 
 
 class MADDPG(OffPolicyAlgorithm):
@@ -47,7 +38,7 @@ class MADDPG(OffPolicyAlgorithm):
     One actor per agent reads only the agent's observation slice (decentralized execution); one
     centralized critic per agent reads the joint observation and every agent's one-hot action.
     Discrete actions are trained with the straight-through Gumbel-softmax estimator (or, with
-    ``actor_gradient="expected"``, the exact gradient over every phase); rollouts sample
+    ``actor_update=dict(gradient="expected")``, the exact gradient over every phase); rollouts sample
     each agent's softmax policy plus the paper's Gaussian noise layer (see ``MADDPGPolicy.explore``);
     critic targets use the target actors' greedy actions. All agents are updated at once by stacked
     networks: no Python loop over agents.
@@ -62,7 +53,9 @@ class MADDPG(OffPolicyAlgorithm):
 
     Defaults are the paper's Table 1. The environment must follow the joint-env contract: a flat Box
     observation, a MultiDiscrete action (one entry per agent), ``info["agent_rewards"]`` and an
-    ``agent_layout`` (see :mod:`sb3_maddpg.common.agent_layout`).
+    ``agent_layout`` (see :mod:`sb3_maddpg.common.agent_layout`). What the critics read and output
+    (``critic_input``, ``share_critic``, ``own_action_head``) are ``policy_kwargs``, see
+    :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`.
 
     :param policy: the policy model ("MlpPolicy" or a policy class); ``MADDPG(env)`` also works
     :param env: the joint environment (a gym env, a VecEnv or a registered env id)
@@ -76,29 +69,13 @@ class MADDPG(OffPolicyAlgorithm):
     :param train_freq: update the model every ``train_freq`` steps (Table 1: every step), or ``(n, "episode")``
     :param gradient_steps: gradient steps per update (-1: as many as env steps collected)
     :param n_sub_policies: K, the sub-policies per agent (1: plain MADDPG)
-    :param noise_std: standard deviation sigma of the exploration noise layer
-    :param rollout_actions: ``"sample"``: each agent's rollout phase is a sample of its softmax policy
-        (Gumbel noise, as Lowe et al.) plus the noise layer; ``"greedy"``: its argmax plus the noise
-        layer, as the paper's noise layer alone explores (with an exploration schedule, the random
-        phases explore instead)
-    :param reward_scale: r_c, the factor applied to rewards in the critic targets
-    :param shared_reward: train every agent on the team reward instead of ``info["agent_rewards"]``
     :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
-    :param critic_loss: ``"mse"`` (the paper's squared TD error) or ``"huber"`` (smooth L1, as SB3's
-        DQN): bounds the pull of the huge TD errors of a congested network on the critics
-    :param actor_gradient: how an actor's discrete action is differentiated: ``"gumbel"``, the
-        straight-through Gumbel-softmax sample (Lowe et al.'s relaxation), or ``"expected"``, the exact
-        gradient of ``sum_k softmax(logits)_k Q_i(x, ..., k, ...)`` over agent i's phases k, the others'
-        buffer actions kept: the critic scores every phase, no sampling noise and no relaxation bias
-    :param other_actions: what the other agents play in agent i's actor loss Q_i(x, a_1, ..., mu_i(o_i), ..., a_N):
-        ``"buffer"``, their actions in the replay buffer (Lowe et al.), or ``"policy"``, their current
-        actors' greedy actions, so that each actor learns a best response to the others' policies of
-        now rather than to the old and random ones the buffer holds
-    :param exploration_fraction: fraction of the training over which the probability of a random
-        action falls from ``exploration_initial_eps`` to ``exploration_final_eps`` (SB3 DQN's schedule)
-    :param exploration_initial_eps: initial probability that an agent takes a uniformly random action
-        instead of its actor's sample in a rollout step, independently per agent (0: never, Table 1)
-    :param exploration_final_eps: final probability of a random action
+    :param exploration: how rollouts explore: an :class:`~sb3_maddpg.maddpg.settings.Exploration` or a
+        dict of its fields (``rollout_actions``, ``noise_std``, ``fraction``, ``initial_eps``, ``final_eps``)
+    :param actor_update: what the actors ascend: an :class:`~sb3_maddpg.maddpg.settings.ActorUpdate` or a
+        dict of its fields (``gradient``, ``other_actions``)
+    :param critic_update: what the critics fit: a :class:`~sb3_maddpg.maddpg.settings.CriticUpdate` or a
+        dict of its fields (``loss``, ``reward_scale``, ``shared_reward``)
     :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
     :param replay_buffer_kwargs: keyword arguments of the replay buffer
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``, ``share_actor``,
@@ -129,17 +106,10 @@ class MADDPG(OffPolicyAlgorithm):
         train_freq: int | tuple[int, str] = 1,
         gradient_steps: int = 1,
         n_sub_policies: int = 1,
-        noise_std: float = 0.01,
-        rollout_actions: str = "sample",
-        reward_scale: float = 1.0,
-        shared_reward: bool = False,
         max_grad_norm: float | None = 1.0,
-        critic_loss: str = "mse",
-        actor_gradient: str = "gumbel",
-        other_actions: str = "buffer",
-        exploration_fraction: float = 0.0,
-        exploration_initial_eps: float = 0.0,
-        exploration_final_eps: float = 0.0,
+        exploration: Exploration | Mapping[str, Any] | None = None,
+        actor_update: ActorUpdate | Mapping[str, Any] | None = None,
+        critic_update: CriticUpdate | Mapping[str, Any] | None = None,
         replay_buffer_class: type[MultiAgentReplayBuffer] | None = None,
         replay_buffer_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
@@ -154,19 +124,11 @@ class MADDPG(OffPolicyAlgorithm):
             policy, env = "MlpPolicy", policy
         if env is None and _init_setup_model:
             raise ValueError("MADDPG needs an environment: MADDPG(env) or MADDPG('MlpPolicy', env)")
-        _check_choice("critic_loss", critic_loss, CRITIC_LOSSES)
-        _check_choice("rollout_actions", rollout_actions, ROLLOUT_ACTIONS)
-        _check_choice("actor_gradient", actor_gradient, ACTOR_GRADIENTS)
-        _check_choice("other_actions", other_actions, OTHER_ACTIONS)
-        for name, value in (
-            ("exploration_fraction", exploration_fraction),
-            ("exploration_initial_eps", exploration_initial_eps),
-            ("exploration_final_eps", exploration_final_eps),
-        ):
-            if not (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)) and 0.0 <= value <= 1.0):
-                raise ValueError(f"{name} must be a number in [0, 1], got {value!r}")
         if not isinstance(n_sub_policies, int) or n_sub_policies < 1:
             raise ValueError(f"n_sub_policies must be an integer >= 1, got {n_sub_policies!r}")
+        self.exploration = settings_of(Exploration, exploration)
+        self.actor_update = settings_of(ActorUpdate, actor_update)
+        self.critic_update = settings_of(CriticUpdate, critic_update)
         super().__init__(
             policy,  # type: ignore[arg-type]
             env,  # type: ignore[arg-type]
@@ -191,18 +153,8 @@ class MADDPG(OffPolicyAlgorithm):
             sde_support=False,
         )
         self.n_sub_policies = n_sub_policies
-        self.noise_std = noise_std
-        self.rollout_actions = rollout_actions
-        self.reward_scale = reward_scale
-        self.shared_reward = shared_reward
         self.max_grad_norm = max_grad_norm
-        self.critic_loss = critic_loss
-        self.actor_gradient = actor_gradient
-        self.other_actions = other_actions
-        self.exploration_fraction = exploration_fraction
-        self.exploration_initial_eps = exploration_initial_eps
-        self.exploration_final_eps = exploration_final_eps
-        self.exploration_rate = exploration_initial_eps
+        self.exploration_rate = self.exploration.initial_eps
         self.agent_layout: AgentLayout | None = self._check_env(self.env) if self.env is not None else None
         # The sub-policy every agent runs in every env's current episode, [n_envs, n_agents]
         self._sub_policies: np.ndarray | None = None
@@ -227,45 +179,75 @@ class MADDPG(OffPolicyAlgorithm):
         return layout
 
     def _setup_model(self) -> None:
+        upgrade_flat_settings(self.__dict__)  # a model saved by 0.1.0, or load()'s keyword arguments
         if self.env is not None:
-            env_layout = self._check_env(self.env)
-            saved = self.agent_layout
-            if saved is not None and env_layout != saved:
-                raise ValueError(
-                    f"the model's agents {saved} do not match the env's {env_layout}: "
-                    "use the env (network) the model was trained on"
-                )
-            if saved is not None and saved.neighbours is not None:
-                # Neighbourhood critics were trained on the saved neighbours (and slots): they must stay.
-                other = env_layout.neighbours not in (None, saved.neighbours)
-                if self.policy_kwargs.get("critic_input", "joint") != "joint" and other:
-                    raise ValueError(
-                        f"the model's critics read the neighbours {saved.neighbours}, the env lists {env_layout.neighbours}: "
-                        "use the env (network and SUMO version) the model was trained on"
-                    )
-                env_layout = dataclasses.replace(
-                    env_layout, neighbours=saved.neighbours, neighbour_slots=saved.neighbour_slots
-                )
-            self.agent_layout = env_layout
+            self.agent_layout = self._env_layout()
         if self.replay_buffer_class is None:
             self.replay_buffer_class = MultiAgentReplayBuffer
         elif not issubclass(self.replay_buffer_class, MultiAgentReplayBuffer):
             raise ValueError(f"replay_buffer_class must subclass MultiAgentReplayBuffer, got {self.replay_buffer_class}")
-        self.replay_buffer_kwargs.setdefault("shared_reward", self.shared_reward)
+        self.replay_buffer_kwargs.setdefault("shared_reward", self.critic_update.shared_reward)
         self.policy_kwargs.update(agent_layout=self.agent_layout, n_sub_policies=self.n_sub_policies)
         super()._setup_model()
         self.exploration_schedule = LinearSchedule(
-            self.exploration_initial_eps, self.exploration_final_eps, self.exploration_fraction
+            self.exploration.initial_eps, self.exploration.final_eps, self.exploration.fraction
         )
         self._create_aliases()
         self.actor_batch_norm_stats = get_parameters_by_name(self.actor, ["running_"])
         self.actor_batch_norm_stats_target = get_parameters_by_name(self.actor_target, ["running_"])
+
+    def _env_layout(self) -> AgentLayout:
+        """The env's agent layout, checked against a loaded model's (whose critics may read its saved neighbours)."""
+        env_layout = self._check_env(self.env)
+        saved = self.agent_layout
+        if saved is not None and env_layout != saved:
+            raise ValueError(
+                f"the model's agents {saved} do not match the env's {env_layout}: "
+                "use the env (network) the model was trained on"
+            )
+        if saved is None or saved.neighbours is None:
+            return env_layout
+        # Neighbourhood critics were trained on the saved neighbours (and slots): they must stay.
+        inputs = critic_input_class(
+            self.policy_kwargs.get("critic_input", "joint"), self.policy_kwargs.get("share_critic", False)
+        )
+        if inputs.reads_neighbours and env_layout.neighbours not in (None, saved.neighbours):
+            raise ValueError(
+                f"the model's critics read the neighbours {saved.neighbours}, the env lists {env_layout.neighbours}: "
+                "use the env (network and SUMO version) the model was trained on"
+            )
+        return dataclasses.replace(env_layout, neighbours=saved.neighbours, neighbour_slots=saved.neighbour_slots)
 
     def _create_aliases(self) -> None:
         self.actor = self.policy.actor
         self.actor_target = self.policy.actor_target
         self.critic = self.policy.critic
         self.critic_target = self.policy.critic_target
+
+    def get_sub_policies(self) -> np.ndarray | None:
+        """The sub-policy every agent runs in every env's current episode, ``[n_envs, n_agents]`` (a copy);
+        None before training started (no episode runs)."""
+        return None if self._sub_policies is None else self._sub_policies.copy()
+
+    def set_sub_policies(self, indices: np.ndarray | None) -> None:
+        """Set the sub-policy every agent runs in every env's current episode (e.g. a checkpoint's, when training resumes).
+
+        :param indices: ``[n_envs, n_agents]`` sub-policy indices in ``[0, n_sub_policies)``; None: every
+            agent draws new ones when next needed (at the next training start or rollout step)
+        """
+        if indices is None:
+            self._sub_policies = None
+            return
+        indices = np.asarray(indices)
+        assert self.agent_layout is not None
+        shape = (self.n_envs, self.agent_layout.n_agents)
+        if indices.shape != shape or not np.issubdtype(indices.dtype, np.integer):
+            raise ValueError(
+                f"sub-policies must be integers of shape {shape} (envs, agents), got {indices.dtype} of {indices.shape}"
+            )
+        if ((indices < 0) | (indices >= self.n_sub_policies)).any():
+            raise ValueError(f"sub-policies must be in [0, {self.n_sub_policies}), got {indices.tolist()}")
+        self._sub_policies = indices.copy()
 
     def _draw_sub_policies(self, n_envs: int) -> np.ndarray:
         assert self.agent_layout is not None
@@ -288,21 +270,23 @@ class MADDPG(OffPolicyAlgorithm):
     def _sample_action(
         self, learning_starts: int, action_noise: ActionNoise | None = None, n_envs: int = 1
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Joint actions to execute, and the buffer actions: the joint actions followed by each agent's sub-policy."""
-        assert self._sub_policies is not None and self._last_obs is not None
+        """The joint actions to execute, twice: SB3's executed and buffer actions (MADDPG stores what it executes)."""
+        if self._sub_policies is None:  # set_sub_policies(None) during training
+            self._sub_policies = self._draw_sub_policies(n_envs)
+        assert self._last_obs is not None
         if self.num_timesteps < learning_starts:
             action = np.array([self.action_space.sample() for _ in range(n_envs)])
         else:
             obs = th.as_tensor(self._last_obs, device=self.device)  # type: ignore[arg-type]
             sub_policies = th.as_tensor(self._sub_policies, device=self.device)
-            sample = self.rollout_actions == "sample"
-            action = self.policy.explore(obs, sub_policies, self.noise_std, sample).cpu().numpy()
+            sample = self.exploration.rollout_actions == "sample"
+            action = self.policy.explore(obs, sub_policies, self.exploration.noise_std, sample).cpu().numpy()
             if self.exploration_rate > 0:  # no draws otherwise: runs without it stay as they were
                 assert self.agent_layout is not None
                 n_actions = np.array(self.agent_layout.n_actions)
                 random = (np.random.random_sample(action.shape) * n_actions).astype(action.dtype)
                 action = np.where(np.random.random_sample(action.shape) < self.exploration_rate, random, action)
-        return action, np.concatenate([action, self._sub_policies], axis=1)
+        return action, action
 
     def _on_step(self) -> None:
         """Update the random-action probability after every rollout step (as SB3's DQN)."""
@@ -318,10 +302,12 @@ class MADDPG(OffPolicyAlgorithm):
         dones: np.ndarray,
         infos: list[dict[str, Any]],
     ) -> None:
+        """Store the step (SB3's), tagged with the sub-policy every agent ran; each new episode draws new sub-policies."""
+        assert isinstance(replay_buffer, MultiAgentReplayBuffer) and self._sub_policies is not None
         super()._store_transition(replay_buffer, buffer_action, new_obs, reward, dones, infos)
+        replay_buffer.tag_sub_policies(self._sub_policies)
         done = np.flatnonzero(dones)
         if len(done) > 0:  # a new episode starts: each agent draws a sub-policy for it
-            assert self._sub_policies is not None
             self._sub_policies[done] = self._draw_sub_policies(len(done))
 
     def train(self, gradient_steps: int, batch_size: int = 512) -> None:
@@ -344,35 +330,20 @@ class MADDPG(OffPolicyAlgorithm):
         with th.no_grad():
             next_actions = self.actor_target(data.next_observations, data.sub_policies).argmax(dim=-1).T
             next_q = self.critic_target(data.next_observations, self.critic.one_hot(next_actions))
-            target_q = self.reward_scale * data.rewards.T + self.gamma * (1 - data.dones.T) * next_q
-        joint_actions = self.critic.one_hot(data.actions)
-        per_agent = CRITIC_LOSSES[self.critic_loss](self.critic(data.observations, joint_actions), target_q, reduction="none")
-        per_agent = per_agent.mean(dim=1)
+            target_q = self.critic_update.reward_scale * data.rewards.T + self.gamma * (1 - data.dones.T) * next_q
+        q = self.critic(data.observations, self.critic.one_hot(data.actions))
+        per_agent = CRITIC_LOSSES[self.critic_update.loss](q, target_q, reduction="none").mean(dim=1)
         # separate critics: the sum gives each its own loss; a shared critic averages over agents
         critic_loss = per_agent.mean() if self.critic.shared else per_agent.sum()
         self._step(self.critic, critic_loss)
 
-        # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7))
+        # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7)), each agent's own action replaced
         logits = self.actor(data.observations, data.sub_policies)
-        # the joint action in which each agent's own action is replaced: the buffer's or the actors' now
-        played = data.actions
-        if self.other_actions == "policy":
-            played = logits.detach().argmax(dim=-1).T
-            joint_actions = self.critic.one_hot(played)
+        played = OTHER_ACTIONS[self.actor_update.other_actions](data, logits)
         buffer_own = F.one_hot(played.T, logits.shape[-1]).float()
-        valid = self.actor.action_mask.unsqueeze(1)
-        if self.actor_gradient == "gumbel":
-            self.critic.requires_grad_(False)  # the actor loss only trains the actors
-            q = self.critic.q_with_own_actions(
-                data.observations, joint_actions, buffer_own, straight_through_gumbel_softmax(logits)
-            )
-            self.critic.requires_grad_(True)
-        else:  # the exact gradient of E_{a_i ~ softmax(logits)} Q_i over agent i's own phases
-            with th.no_grad():
-                q_own = self.critic.q_of_every_own_action(data.observations, joint_actions, buffer_own)
-            q = (th.softmax(logits, dim=-1) * q_own.masked_fill(~valid, 0.0)).sum(dim=-1)
-        logit_penalty = th.where(valid, logits, 0).pow(2).sum(dim=(1, 2)) / (valid.sum(dim=(1, 2)) * logits.shape[1])
-        actor_loss = (-q.mean(dim=1) + LOGIT_REGULARIZATION * logit_penalty).sum()
+        objective = ACTOR_OBJECTIVES[self.actor_update.gradient]
+        q = objective(self.critic, data.observations, self.critic.one_hot(played), buffer_own, logits)
+        actor_loss = (-q.mean(dim=1) + LOGIT_REGULARIZATION * logit_penalty(logits)).sum()
         self._step(self.actor, actor_loss)
 
         polyak_update(self.critic.parameters(), self.critic_target.parameters(), self.tau)
@@ -409,7 +380,9 @@ class MADDPG(OffPolicyAlgorithm):
         force_reset: bool = True,
         **kwargs: Any,
     ) -> SelfMADDPG:
-        """Load a model saved by :meth:`save`; see SB3's ``BaseAlgorithm.load``.
+        """Load a model saved by :meth:`save` (also by sb3-maddpg 0.1.0); see SB3's ``BaseAlgorithm.load``.
+
+        A file that is no model, or an env other than the model's, is a one-line ValueError.
 
         :param path: the saved zip file (or file-like)
         :param env: the env to run the model on; it must have the agents the model was trained on
@@ -419,20 +392,13 @@ class MADDPG(OffPolicyAlgorithm):
         :param force_reset: reset the env before training
         :param kwargs: attributes to change on the loaded model
         """
+        data = saved_data(path, custom_objects)
+        if env is not None:
+            check_saved_spaces(data, env, path)
         try:
             return super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)
-        except ValueError as e:
-            if "wasn't a zip-file" in str(e):
-                raise ValueError(
-                    f"{path} is not a model file (not a zip archive): load a file written by MADDPG.save()"
-                ) from e
-            if "spaces do not match" in str(e):
-                raise ValueError(
-                    f"the model in {path} was trained on another env ({e}): load it with an env of the same agents"
-                ) from e
-            raise
         except (KeyError, AssertionError, zipfile.BadZipFile, EOFError) as e:
-            raise ValueError(f"{path} is not a complete MADDPG model ({e!r}): load a file written by MADDPG.save()") from e
+            raise incomplete_model(path, e) from e
 
     def _excluded_save_params(self) -> list[str]:
         excluded = [

@@ -1,4 +1,4 @@
-"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``, ``train``, ``compare``, ``import-osm``."""
+"""The ``sb3-maddpg`` command line: ``scenarios``, ``evaluate``, ``train``, ``compare``, ``tune``, ``import-osm``."""
 
 from __future__ import annotations
 
@@ -191,7 +191,7 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
     console.print(hint, soft_wrap=True, markup=False, highlight=False)
 
 
-def cmd_compare(args: argparse.Namespace, console: Console) -> None:
+def cmd_compare(args: argparse.Namespace, console: Console) -> int:
     from sb3_maddpg.compare import EMISSION_METRICS, METRICS, compare, format_cell
 
     network, files, settings = network_args(args)
@@ -208,6 +208,8 @@ def cmd_compare(args: argparse.Namespace, console: Console) -> None:
             load_best=args.load_best,
             retrain_mismatched=args.retrain_mismatched,
             progress=not args.no_progress,
+            jobs=args.jobs,
+            ray=False if args.ray is None else (True if args.ray == "" else args.ray),
         )
     except KeyboardInterrupt:
         console.print(f"run the same command again to resume: what finished is kept in {args.out}", soft_wrap=True)
@@ -222,6 +224,50 @@ def cmd_compare(args: argparse.Namespace, console: Console) -> None:
         table.add_row(row["controller"], *cells, row["status"])
     console.print(table)
     console.print(f"wrote {', '.join(p.name for p in result['files'].values())} in {args.out}", soft_wrap=True)
+    for line in result["failed"]:
+        console.print(line, soft_wrap=True, markup=False, highlight=False)
+    if result["failed"]:
+        console.print(f"run the same command again to retry the failed tasks (the rest is kept in {args.out})", soft_wrap=True)
+        return 1
+    return 0
+
+
+def cmd_tune(args: argparse.Namespace, console: Console) -> None:
+    from sb3_maddpg.tune import MISSING, tune
+
+    try:
+        import optuna  # noqa: F401
+    except ImportError:
+        raise ValueError(MISSING) from None  # one line, as any other bad setup
+    network, files, settings = network_args(args)
+    if files or network is None:
+        raise ValueError("give the network to search on: --scenario NAME (or --net-file F --route-file F, or --sumocfg F)")
+
+    def say(line: str) -> None:
+        console.print(line, soft_wrap=True, markup=False, highlight=False)
+
+    options = {"trials": args.trials, "jobs": args.jobs, "storage": args.storage, "study_name": args.study}
+    try:
+        best = tune(
+            network,
+            args.out,
+            config_file=args.config,
+            config_key=args.config_key,
+            env_kwargs=settings or None,
+            timesteps=args.timesteps,
+            seed=args.seed,
+            announce=say,
+            **options,
+        )
+    except KeyboardInterrupt:
+        console.print(f"run the same command again to go on with the study: its trials are kept in {args.out}", soft_wrap=True)
+        raise
+    counts = ", ".join(f"{n} {state}" for state, n in best["counts"].items())
+    say(f"best validation delay {best['value']:.2f} s/veh: trial {best['trial']:03d} ({best['folder']}); trials: {counts}")
+    names = ("scenario", "net_file", "route_file", "sumocfg", "tls")  # the network as given (its env settings are in best.yml)
+    where = " ".join(f"--{key.replace('_', '-')} {getattr(args, key)}" for key in names if getattr(args, key) is not None)
+    command = f"sb3-maddpg train -c {best['best_file']} {where} --out runs/{best['key']}-tuned"
+    say(f"wrote {best['best_file']}; train with it: {command}")
 
 
 def cmd_import_osm(args: argparse.Namespace, console: Console) -> None:
@@ -339,8 +385,45 @@ def build_parser() -> argparse.ArgumentParser:
         help="train again the runs found in the folder whose budget, hyperparameters, env settings, seed or network "
         "differ from the comparison's (each replaced as train --overwrite does; default: refuse them, naming what differs)",
     )
+    cp.add_argument(
+        "--jobs",
+        type=int,
+        metavar="N",
+        help="run the trainings and evaluations as separate tasks, N at a time, each in a fresh worker process "
+        "(default 1: one after another in this process; with --ray: the Ray cluster's CPUs)",
+    )
+    cp.add_argument(
+        "--ray",
+        nargs="?",
+        const="",
+        metavar="ADDRESS",
+        help="run the tasks on Ray: a local Ray without ADDRESS, else the cluster at ADDRESS (HOST:PORT, ray://HOST:PORT, "
+        "auto); needs pip install 'sb3-maddpg[ray]'",
+    )
     cp.add_argument("--no-progress", action="store_true", help="no progress bars")
     cp.set_defaults(func=cmd_compare)
+
+    tu = sub.add_parser(
+        "tune", help="search MADDPG's hyperparameters with Optuna on held-out validation seeds; write the best as YAML"
+    )
+    add_network_args(tu)
+    tu.add_argument(
+        "--trials", type=int, required=True, help="the study's trials in all (earlier ones of a resumed study count)"
+    )
+    tu.add_argument("--jobs", type=int, default=1, help="trials at once, one worker process each (default 1)")
+    tu.add_argument(
+        "--storage",
+        metavar="URL",
+        help="an Optuna storage (sqlite:///study.db, postgresql://..., or a journal FILE.log) that several machines "
+        "share, each with the same --study (default: OUT/study.log)",
+    )
+    tu.add_argument("--study", help="the study's name in the storage (default: maddpg-<network>)")
+    tu.add_argument("-c", "--config", help="the hyperparameter YAML to search from (default: configs/maddpg.yml)")
+    tu.add_argument("--config-key", help="its entry to search from (default: the scenario's, else `default`)")
+    tu.add_argument("--timesteps", type=int, help="every trial's budget (default: the entry's n_timesteps)")
+    tu.add_argument("--seed", type=int, default=0, help="every trial's training seed, and the sampler's (default 0)")
+    tu.add_argument("--out", required=True, help="the search's folder: study.log, trials/NNN (each a run), best.yml")
+    tu.set_defaults(func=cmd_tune)
 
     osm = sub.add_parser("import-osm", help="build a scenario folder (network, demand, .sumocfg) from an OpenStreetMap map")
     osm.add_argument("osm_file", metavar="MAP.osm", help="the OpenStreetMap extract (.osm XML)")
@@ -364,7 +447,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     on_main_thread = threading.current_thread() is threading.main_thread()  # where signal handlers may be set
     previous = signal.signal(signal.SIGTERM, _terminate) if on_main_thread else None  # a kill cleans up as Ctrl-C
     try:
-        args.func(args, console)
+        code = args.func(args, console)
     except (ScenarioError, SimulationError, ValueError, OSError) as exc:
         print(f"sb3-maddpg: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
@@ -377,7 +460,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     finally:
         if on_main_thread:
             signal.signal(signal.SIGTERM, previous)
-    return 0
+    return code or 0  # a command may return 1: it ran, and some of its work failed
 
 
 if __name__ == "__main__":

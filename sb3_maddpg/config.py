@@ -185,8 +185,15 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
     name = scenario.removeprefix("sb3_maddpg/").removesuffix("-v0")
     own = next((data[k] for k in (scenario, name, f"sb3_maddpg/{name}-v0") if k in data), {})
     merged = copy.deepcopy(dict(data.get("default", {})))
+    # Dictionaries of settings merge key by key: a scenario's entry changes the fields it names.
+    nested = {
+        key: {**merged[key], **own[key]}
+        for key in ("env_kwargs", *(group.group for group in SETTINGS_GROUPS))
+        if isinstance(merged.get(key), Mapping) and isinstance(own.get(key), Mapping)
+    }
     env_kwargs = {**merged.get("env_kwargs", {}), **own.get("env_kwargs", {})}
     merged.update(copy.deepcopy(own))
+    merged.update(copy.deepcopy(nested))
     merged["env_kwargs"] = env_kwargs
     for key in COUNT_KEYS:
         if key in merged:
@@ -243,8 +250,6 @@ VALUE_CHECKS: dict[str, Callable[[Any], str | None]] = {
     "gamma": _in_range(0.0, 1.0, low_open=True),
     "tau": _in_range(0.0, 1.0, low_open=True),
     "learning_rate": _learning_rate,
-    "actor_learning_rate": _learning_rate,
-    "critic_learning_rate": _learning_rate,
     "batch_size": count(1),
     "buffer_size": count(1),
     "learning_starts": count(0),
@@ -252,7 +257,6 @@ VALUE_CHECKS: dict[str, Callable[[Any], str | None]] = {
     "gradient_steps": _gradient_steps,
     "max_grad_norm": _positive,
     "noise_std": lambda v: None if _positive(v) is None or number(v) == 0 else "a finite number >= 0",
-    "reward_scale": _positive,
     "exploration_fraction": _in_range(0.0, 1.0),
     "exploration_initial_eps": _in_range(0.0, 1.0),
     "exploration_final_eps": _in_range(0.0, 1.0),

@@ -72,6 +72,7 @@ def train(
     progress_bar: bool = True,
     verbose: int = 0,
     announce: Callable[[str], None] | None = None,
+    on_validation: Callable[[int, float], bool] | None = None,
 ) -> Path:
     """Train an algorithm on a network and save everything into ``out_dir``; return the model's path.
 
@@ -107,6 +108,9 @@ def train(
     :param announce: called with one line saying what the training does (network, hyperparameters'
         entry, budget, folder) before it starts, and one after each validation with its delay; the
         CLI prints them
+    :param on_validation: with a ``validation`` entry, called after each validation with the network
+        decisions so far and the mean delay; False ends the training there (its model is saved as a
+        finished run's): how ``sb3-maddpg tune`` prunes a trial
     """
     # A resumed run's config.yml is read once, here: it names the algorithm and seed when they are not given.
     folder = RunFolder(out_dir, overwrite=overwrite, resume=True) if resume else None
@@ -169,7 +173,8 @@ def train(
                     checkpoint.restore_extras(out, VALIDATION_FILES)
                     callbacks.append(RestoreRandomState(checkpoint.state))
                 if validation is not None:
-                    callbacks.append(ValidationCallback(validation, out, net, start.settings, per_decision, verbose, announce))
+                    given = (validation, out, net, start.settings, per_decision, verbose, announce)
+                    callbacks.append(ValidationCallback(*given, proceed=on_validation))
                 kept = f"its checkpoints from before are kept in {checkpoints}" if checkpoint_every else "no model was saved"
                 callbacks.append(StopOnDivergence(CHECK_EVERY * per_decision, kept))
                 if checkpoint_every is not None:
@@ -250,20 +255,6 @@ def _record(algo: str, seed: int, config_key: str | None, start: _Start) -> dict
         "network": net.record(),
         "versions": versions(),
     }
-
-
-def resumable_run(out_dir: str | Path, **expected: Any) -> dict[str, Any]:
-    """The settings (``config.yml``) of the run in ``out_dir`` (or of its interrupted overwrite), for
-    :func:`train` to resume it.
-
-    :param out_dir: the run's folder
-    :param expected: settings the caller asks for (``algo=``, ``seed=``, ...; None: any): a
-        :class:`~sb3_maddpg.checkpoint.CheckpointError` unless the run has them
-    """
-    out = Path(out_dir)
-    run = _saved_run(RunFolder(out, resume=True).work, out)
-    _check_run(run, out, expected)
-    return run
 
 
 def _saved_run(work: Path, out: Path) -> dict[str, Any]:

@@ -79,6 +79,8 @@ class ValidationCallback(BaseCallback):
     :param steps_per_decision: SB3 timesteps per network decision (one per agent for the shared baselines)
     :param verbose: 1: print each validation's result
     :param announce: called with each validation's result instead (the CLI's console)
+    :param proceed: called after each validation with its decisions and mean delay; False stops the
+        training there, as a finished one (``sb3-maddpg tune`` prunes a trial so)
     """
 
     def __init__(
@@ -90,8 +92,10 @@ class ValidationCallback(BaseCallback):
         steps_per_decision: int = 1,
         verbose: int = 0,
         announce: Callable[[str], None] | None = None,
+        proceed: Callable[[int, float], bool] | None = None,
     ) -> None:
         super().__init__(verbose)
+        self.proceed = proceed
         self.announce = announce if announce is not None else print if verbose else None
         self.settings = settings
         self.out_dir = out_dir
@@ -120,14 +124,17 @@ class ValidationCallback(BaseCallback):
 
     def _on_step(self) -> bool:
         if self._decisions() >= self._next and any(self.locals.get("dones", ())):
-            self.validate()
+            delay = self.validate()
+            return self.proceed is None or bool(self.proceed(self._last, delay))
         return True
 
     def _on_training_end(self) -> None:
         # A run that stops between episode ends still scores its final policy.
         decisions = self._decisions()
         if decisions >= self.settings.start and decisions != self._last:
-            self.validate()
+            delay = self.validate()
+            if self.proceed is not None:
+                self.proceed(decisions, delay)
 
     def validate(self) -> float:
         """Play the current policy on every validation seed, log it, keep it if it is the best; return its mean delay."""
@@ -162,7 +169,8 @@ class ValidationCallback(BaseCallback):
     def _play(self, candidate: Path, seed: int) -> float:
         kwargs = {**self.env_kwargs, "backend": "traci" if libsumo_in_use() else "libsumo"}
         try:
-            return float(runner.evaluate(str(candidate), self.network, seed=seed, env_kwargs=kwargs)["delay_mean"])
+            result = runner.evaluate(str(candidate), self.network, seed=seed, env_kwargs=kwargs, emissions=False)
+            return float(result["delay_mean"])
         except SimulationError as exc:  # one failed episode must not end a long training
             warnings.warn(f"validation episode on seed {seed} failed, scored NaN: {exc}", SimulationWarning, stacklevel=2)
             return float("nan")

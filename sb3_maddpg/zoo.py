@@ -8,7 +8,9 @@ rl-zoo3 documents for SBX) and then runs rl-zoo3's trainer with the same argumen
         --conf-file configs/maddpg.yml --eval-freq -1
 
 libsumo runs one simulation per process: give ``--eval-freq -1``, or ``--vec-env subproc`` so that
-the training and evaluation envs get a process each.
+the training and evaluation envs get a process each. rl-zoo3's hyperparameter search (``-optimize``)
+samples MADDPG's settings with :func:`sb3_maddpg.tune.zoo_sampler`; it evaluates each trial on an env of
+its own, so it needs ``--vec-env subproc``.
 """
 
 from __future__ import annotations
@@ -21,12 +23,17 @@ def register() -> None:
     try:
         import rl_zoo3
         import rl_zoo3.exp_manager
+        import rl_zoo3.hyperparams_opt
         import rl_zoo3.train
     except ImportError as exc:
         raise ImportError("rl-zoo3 is not installed: pip install 'sb3-maddpg[zoo]'") from exc
     from sb3_maddpg.maddpg import MADDPG
+    from sb3_maddpg.tune import zoo_converter, zoo_sampler
 
     rl_zoo3.ALGOS["maddpg"] = MADDPG
+    # exp_manager imported these tables by name: the same dicts, so adding to them is enough
+    rl_zoo3.hyperparams_opt.HYPERPARAMS_SAMPLER["maddpg"] = zoo_sampler
+    rl_zoo3.hyperparams_opt.HYPERPARAMS_CONVERTER["maddpg"] = zoo_converter
     rl_zoo3.train.ALGOS = rl_zoo3.ALGOS
     rl_zoo3.exp_manager.ALGOS = rl_zoo3.ALGOS
     manager = rl_zoo3.exp_manager.ExperimentManager

@@ -52,7 +52,7 @@ def test_scenarios_remembers_the_counts_per_net_file(tmp_path: Path, monkeypatch
     cache = tmp_path / "sb3-maddpg" / "signals.json"
     counts = json.loads(cache.read_text())
     tiny = next(key for key in counts if key.startswith("tiny:"))
-    assert counts[tiny] == [2, 2, 2, 2] and tiny.endswith(sha256(TINY_NET))  # keyed by the net file's bytes
+    assert counts[tiny] == [2, 2, 2, 2] and sha256(TINY_NET) in tiny  # keyed by the net file's bytes
     assert main(["scenarios"]) == 0 and capsys.readouterr().out == first  # answered from the cache
     cache.write_text("{ not json")  # a damaged cache is counted again
     assert main(["scenarios"]) == 0 and capsys.readouterr().out == first

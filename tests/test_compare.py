@@ -18,6 +18,7 @@ from sb3_maddpg.cli import main
 from sb3_maddpg.compare import settings as compare_settings
 from sb3_maddpg.compare import tasks
 from sb3_maddpg.config import ConfigError
+from sb3_maddpg.maddpg.settings import FLAT_SETTINGS
 from sb3_maddpg.plotting import FIGURES, PER_LIGHT_FIGURE, controller_colors
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
@@ -434,3 +435,18 @@ def test_each_controller_keeps_its_colour() -> None:
     one, two = controller_colors(["fixed", "maddpg", "a", "b"]), controller_colors(["maddpg", "dqn", "a"])
     assert one["maddpg"] == two["maddpg"] and one["a"] == two["a"]
     assert len(set(one.values())) == 4 and len(set(controller_colors([*CONTROLLERS, "dqn", "idqn", "ddpg"]).values())) == 7
+
+
+def test_a_run_recorded_with_0_1_0s_flat_maddpg_settings_matches_their_groups() -> None:
+    settings = cmp.resolve_settings("tiny", ["maddpg"], [0], 60)
+    expected = compare_settings.expected_hyperparams("maddpg", settings)
+    flat_name = {(cls.group, field): name for name, (cls, field) in FLAT_SETTINGS.items()}
+    grouped = {**expected["hyperparams"], "critic_update": {"loss": "huber"}}  # at least one group to flatten
+    flat = {k: v for k, v in grouped.items() if not isinstance(v, dict) or k == "env_kwargs" or k == "validation"}
+    for group in ("exploration", "actor_update", "critic_update"):
+        flat |= {flat_name[(group, field)]: value for field, value in grouped.get(group, {}).items()}  # as 0.1.0 wrote them
+    expected = {**expected, "hyperparams": grouped}
+    run = {"algo": "maddpg", "seed": 0, "n_timesteps": 60, "hyperparams": flat, "policy_kwargs": expected["policy_kwargs"]}
+    assert compare_settings.run_mismatch(run, "maddpg", 0, settings, expected) is None
+    run["hyperparams"] = {**flat, "critic_loss": "mse"}
+    assert "critic_update" in compare_settings.run_mismatch(run, "maddpg", 0, settings, expected)

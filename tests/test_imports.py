@@ -25,7 +25,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("runs", "algos", "config"),  # the run-folder record, the algorithm registry, the hyperparameter files
     ("evaluation", "plotting"),
     ("checkpoint", "validation", "run_folder", "divergence", "learning_curve", "model_builder", "training_env", "training"),
-    ("compare",),
+    ("compare", "tune"),
     ("cli", "zoo", ""),
 )
 

@@ -608,3 +608,10 @@ def test_a_shared_neighbourhood_critic_reads_each_neighbour_in_its_slot(tmp_path
     plain = CueMatchingEnv(n_agents=4, neighbours=CHAIN)
     unslotted = MADDPG(plain, seed=0, policy_kwargs=dict(critic_input="neighbours", share_critic=True))
     assert unslotted.critic.input_layer.weight.shape[1] == 3 * (3 + 3)
+
+
+def test_load_changes_only_the_named_fields_of_a_settings_group(tmp_path) -> None:
+    model = MADDPG(CueMatchingEnv(), exploration=dict(fraction=0.5, initial_eps=0.3))
+    model.save(tmp_path / "model")
+    loaded = MADDPG.load(tmp_path / "model", exploration=dict(noise_std=0.2))
+    assert (loaded.exploration.noise_std, loaded.exploration.fraction, loaded.exploration.initial_eps) == (0.2, 0.5, 0.3)

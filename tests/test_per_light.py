@@ -248,3 +248,11 @@ def test_cli_per_light_prints_the_worst_light_first_and_writes_it_to_the_json(tm
     printed = capsys.readouterr().out.splitlines()
     header = next(i for i, line in enumerate(printed) if line.startswith("light "))
     assert printed[header + 2].startswith(worst) and "CO2" in "\n".join(printed)
+
+
+def test_a_subset_of_the_lights_reports_what_the_whole_network_does_at_them() -> None:
+    # Fixed-time runs every light's program: the traffic is the same with all lights as agents or one.
+    whole = evaluate("fixed", "tiny", seed=0, per_light=True)["per_light"]
+    subset = evaluate("fixed", "tiny", seed=0, per_light=True, env_kwargs={"tls_ids": ["A0"]})["per_light"]
+    assert list(subset) == ["A0"]
+    assert subset["A0"] == whole["A0"]  # waits that queue at other lights are not charged to A0

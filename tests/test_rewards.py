@@ -170,3 +170,19 @@ def test_valid_paper_weights_pass() -> None:
     check_paper_weights(a1=1.0, b1=0.0, a2=1.0, b2=0.0)
     check_paper_weights(a1=0.0, b1=2.0, a2=0.5, b2=0.5)
     check_paper_weights(a1=1, b1=0, a2=0.7, b2=0.3)
+
+
+@pytest.mark.parametrize("backend", ["libsumo", "traci"])
+def test_co2_reward_adds_up_every_second_of_the_decision(open_env, backend: str) -> None:
+    def rewards(delta_time: int, steps: int) -> np.ndarray:
+        # Under the network's own programs the traffic does not depend on the decision interval.
+        env = open_env("tiny", reward="co2", delta_time=delta_time, signal_control="program", backend=backend)
+        env.reset(seed=0)
+        actions = np.zeros(env.action_space.shape, dtype=int)
+        played = np.array([env.step(actions)[4]["agent_rewards"] for _ in range(steps)])
+        env.close()  # libsumo: one simulation at a time
+        return played
+
+    per_decision, per_second = rewards(5, 20), rewards(1, 100)
+    np.testing.assert_allclose(per_decision, per_second.reshape(20, 5, -1).sum(axis=1), rtol=1e-9)
+    assert per_decision.sum() < 0  # the vehicles on the incoming lanes emit: grams of CO2, negated

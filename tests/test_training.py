@@ -218,3 +218,8 @@ def test_misspelled_config_key_is_named(tmp_path: Path) -> None:
     with pytest.raises(cfg.ConfigError, match=r"no entry 'paperr'; did you mean 'paper'"):
         train("maddpg", "tiny", tmp_path / "run", config_key="paperr", timesteps=10, progress_bar=False)
     assert not (tmp_path / "run").exists()
+
+
+def test_grouped_settings_merge_field_by_field_over_default() -> None:
+    data = {"default": {"exploration": {"noise_std": 0.05}}, "tiny": {"exploration": {"fraction": 0.8, "initial_eps": 1.0}}}
+    assert cfg.resolve(data, "tiny", MADDPG)["exploration"] == {"noise_std": 0.05, "fraction": 0.8, "initial_eps": 1.0}

@@ -55,7 +55,10 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
     th.set_num_threads(1)
     try:
         validated = config_file(tmp, "validated", validation=VALIDATION)
-        train("maddpg", "tiny", tmp / "validated", config_file=validated, timesteps=TOTAL, seed=3, progress_bar=False)
+        announced: list[str] = []
+        kwargs = {"config_file": validated, "timesteps": TOTAL, "seed": 3, "progress_bar": False, "announce": announced.append}
+        train("maddpg", "tiny", tmp / "validated", **kwargs)
+        (tmp / "announced.txt").write_text("\n".join(announced))
         plain = config_file(tmp, "plain")
         train("maddpg", "tiny", tmp / "plain", config_file=plain, timesteps=TOTAL, seed=3, progress_bar=False)
     finally:
@@ -82,6 +85,18 @@ def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, 
         again = evaluate(str(validated / "best_model.zip"), "tiny", seed=seed)["delay_mean"]
         assert again == float(table[best][f"delay_{seed}"])  # written in full precision
     assert (validated / "model.zip").is_file()
+
+
+def test_training_announces_itself_and_each_validation_with_its_delay(runs: tuple[Path, Path]) -> None:
+    validated, _ = runs
+    first, *validations = (validated.parent / "announced.txt").read_text().splitlines()
+    assert first.startswith("training maddpg (seed 3) on tiny with ") and f"{TOTAL} decisions" in first
+    assert f"validated on seeds {', '.join(map(str, VALIDATION['seeds']))}" in first and str(validated) in first
+    table = rows(validated / "validation.csv")
+    assert len(validations) == len(table)
+    for line, row in zip(validations, table):
+        assert line.startswith(f"validation at {row['timesteps']} decisions: {float(row['delay_mean']):.2f} s/veh")
+        assert ("saved as best_model.zip" in line) == (row["best"] == "1")
 
 
 def test_validation_changes_nothing_in_the_training(runs: tuple[Path, Path]) -> None:
@@ -181,11 +196,11 @@ def test_failed_validation_episode_scores_nan_and_training_goes_on(
     real = runner.evaluate
     calls = []
 
-    def fail_once(controller, scenario, *, seed, env_kwargs):
+    def fail_once(controller, scenario, *, seed, env_kwargs, **options):
         calls.append(seed)
         if len(calls) == 1:
             raise SimulationError("SUMO died (test)")
-        return real(controller, scenario, seed=seed, env_kwargs=env_kwargs)
+        return real(controller, scenario, seed=seed, env_kwargs=env_kwargs, **options)
 
     monkeypatch.setattr(runner, "evaluate", fail_once)
     conf = config_file(tmp_path, "validated", validation={"seeds": [100], "start": 2 * EPISODE, "every": 2 * EPISODE})

@@ -56,6 +56,10 @@ Rules of the comparison:
   ends with non-finite weights, is recorded in ``diverged.json`` and not evaluated; an evaluation
   whose table metrics are NaN counts as diverged too. Such seeds are left out of the mean and the
   row's status says ``diverged`` (the row is kept; results_long.csv keeps their seeds, ``diverged``).
+- **Parallel runs** (``jobs``, ``ray``: :mod:`~sb3_maddpg.compare.parallel`): the same trainings and
+  evaluations as separate tasks, each in a fresh worker process, with the same results; a task that
+  fails (raises, or its worker dies) is a seed left out as a diverged one is, its row's status ``failed
+  on seed S``, and nothing of it is kept: the next call runs it again.
 - **Statistics**: over the seeds that count, the mean, the sample std (ddof 1) and a 95% percentile
   bootstrap confidence interval of the mean (:func:`~sb3_maddpg.compare.statistics.bootstrap_ci`:
   10,000 resamples of the seeds, numpy seed 0, so the same evaluations give the same interval). With
@@ -66,8 +70,9 @@ The package, by concern: :mod:`~sb3_maddpg.compare.folder` (where the files are,
 :mod:`~sb3_maddpg.compare.tasks` (one training, one evaluation, each done once; divergence),
 :mod:`~sb3_maddpg.compare.statistics` (mean, std, bootstrap interval),
 :mod:`~sb3_maddpg.compare.table` (results.csv, results_long.csv and results.md),
-:mod:`~sb3_maddpg.compare.progress` (the progress bar) and :mod:`~sb3_maddpg.compare.comparison`
-(:func:`compare`, which runs them in order).
+:mod:`~sb3_maddpg.compare.progress` (the progress bar), :mod:`~sb3_maddpg.compare.parallel` (the tasks
+on a pool: ``--jobs``, ``--ray``), :mod:`~sb3_maddpg.compare.pools` (the local and Ray pools) and
+:mod:`~sb3_maddpg.compare.comparison` (:func:`compare`, which runs them in order).
 """
 
 from sb3_maddpg.compare.comparison import compare
@@ -90,6 +95,7 @@ from sb3_maddpg.compare.table import (
     best_controller,
     format_cell,
     format_interval,
+    is_failed,
     is_scored,
     long_rows,
     summarize,
@@ -116,6 +122,7 @@ __all__ = [
     "folder_network",
     "format_cell",
     "format_interval",
+    "is_failed",
     "is_scored",
     "learner_config",
     "long_rows",

@@ -12,6 +12,7 @@ from rich.console import Console
 from sb3_maddpg import plotting
 from sb3_maddpg.common.utils import write_json_atomic
 from sb3_maddpg.compare.folder import COMPARE_JSON, ComparisonFolder, folder_network, read_learning_curve
+from sb3_maddpg.compare.parallel import is_parallel, parse_jobs, run_parallel
 from sb3_maddpg.compare.progress import ProgressBar
 from sb3_maddpg.compare.settings import (
     check_resumable,
@@ -39,10 +40,13 @@ def compare(
     retrain_mismatched: bool = False,
     progress: bool = True,
     console: Console | None = None,
+    jobs: int | None = None,
+    ray: bool | str = False,
 ) -> dict[str, Any]:
     """Train, evaluate and tabulate a comparison (see :mod:`sb3_maddpg.compare`); resumable.
 
-    Returns the settings, the table's rows and the written files.
+    Returns the settings, the table's rows, the written files and a line per failed task (``failed``:
+    only a parallel run goes on past a task that raises; the next call runs the failed tasks again).
 
     :param network: a catalogue scenario's name or a :class:`~sb3_maddpg.envs.network.Network`; None
         resumes the comparison in ``out_dir`` on its recorded network, with its recorded env settings,
@@ -59,7 +63,12 @@ def compare(
         without it such a run is a ConfigError naming it and what differs
     :param progress: show the overall progress bar and SB3's per training
     :param console: where the progress bar is drawn (default: rich's)
+    :param jobs: run the trainings and evaluations as separate tasks, this many at a time, each in a fresh
+        worker process (:mod:`~sb3_maddpg.compare.parallel`; None or 1 without ``ray``: one after another here)
+    :param ray: run the tasks on Ray: True for a local Ray (``jobs`` CPUs, default all), or a cluster's
+        address (``ray.init(address=...)``; ``jobs`` default: the cluster's CPUs)
     """
+    parse_jobs(jobs)
     if network is None:  # resume: what is not given is the comparison's
         network, previous = folder_network(out_dir)
         env_kwargs = previous.get("env_overrides") if env_kwargs is None else env_kwargs
@@ -78,8 +87,37 @@ def compare(
     learners = settings["learners"]
     bar = ProgressBar(len(learners) * len(seed_list) + len(names) * len(seed_list), progress, console)
     results: dict[str, dict[int, dict[str, Any] | None]] = {n: {} for n in names}
+    failed: list[str] = []
+    if is_parallel(jobs, ray):
+        with bar.progress:
+            results, failed = run_parallel(folder, settings, network, retrain, bar, jobs=jobs, ray=ray)
+    else:
+        _run_serial(folder, settings, network, retrain, bar, progress, results)
+
+    rows = summarize(results)
+    csv_path, md_path = write_table(folder, rows, settings)
+    long_path = write_long_table(folder, results, settings)
+    curves = {a: [read_learning_curve(folder.run_dir(a, s) / "learning_curve.csv") for s in seed_list] for a in learners}
+    series = {n: [r["series"] for r in per_seed.values() if r and r.get("series")] for n, per_seed in results.items()}
+    figures = plotting.plot_comparison(folder.root, curves, series, scenario=network.label, controllers=names)
+    figures["per_light_delay"] = _per_light_figure(folder, rows, results, learners, network.label)
+    files = {"csv": csv_path, "long_csv": long_path, "md": md_path, **figures}
+    return {"settings": settings, "rows": rows, "files": files, "failed": failed}
+
+
+def _run_serial(
+    folder: ComparisonFolder,
+    settings: Mapping[str, Any],
+    network: Network,
+    retrain: set[tuple[str, int]],
+    bar: ProgressBar,
+    progress: bool,
+    results: dict[str, dict[int, dict[str, Any] | None]],
+) -> None:
+    """The trainings, then the evaluations, one after another in this process (filling ``results``)."""
+    names, seed_list = settings["controllers"], settings["seeds"]
     with bar.progress:
-        for algo in learners:
+        for algo in settings["learners"]:
             for seed in seed_list:
                 bar.step(f"train {algo} (seed {seed})")
                 again = (algo, seed) in retrain
@@ -92,16 +130,6 @@ def compare(
                 bar.step(f"evaluate {name} (seed {seed})")
                 results[name][seed] = evaluate_controller(folder, name, settings, seed, network)
                 bar.done()
-
-    rows = summarize(results)
-    csv_path, md_path = write_table(folder, rows, settings)
-    long_path = write_long_table(folder, results, settings)
-    curves = {a: [read_learning_curve(folder.run_dir(a, s) / "learning_curve.csv") for s in seed_list] for a in learners}
-    series = {n: [r["series"] for r in per_seed.values() if r and r.get("series")] for n, per_seed in results.items()}
-    figures = plotting.plot_comparison(folder.root, curves, series, scenario=network.label, controllers=names)
-    figures["per_light_delay"] = _per_light_figure(folder, rows, results, learners, network.label)
-    files = {"csv": csv_path, "long_csv": long_path, "md": md_path, **figures}
-    return {"settings": settings, "rows": rows, "files": files}
 
 
 def _per_light_figure(

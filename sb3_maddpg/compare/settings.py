@@ -15,6 +15,7 @@ from sb3_maddpg.compare.folder import ComparisonFolder, read_settings, record_na
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import catalogue_settings
 from sb3_maddpg.evaluation.runner import controller_names
+from sb3_maddpg.maddpg.settings import FLAT_SETTINGS
 from sb3_maddpg.model_builder import run_hyperparams
 from sb3_maddpg.runs import load_run_config
 
@@ -191,6 +192,16 @@ def _differences(there: Mapping[str, Any], now: Mapping[str, Any], keys: Sequenc
     return [f"{k}: {shown(a)} there, {shown(b)} now" for k, a, b in differ]
 
 
+def _grouped(hyperparams: Mapping[str, Any]) -> dict[str, Any]:
+    """MADDPG's hyperparameters with 0.1.0's flat settings (``actor_gradient``, ...) in the groups they moved to."""
+    grouped = {k: v for k, v in hyperparams.items() if k not in FLAT_SETTINGS}
+    for key, value in hyperparams.items():
+        if key in FLAT_SETTINGS:
+            cls, field = FLAT_SETTINGS[key]
+            grouped[cls.group] = {**grouped.get(cls.group, {}), field: value}
+    return grouped
+
+
 def run_mismatch(
     run: Mapping[str, Any], algo: str, seed: int, settings: Mapping[str, Any], expected: Mapping[str, Any]
 ) -> str | None:
@@ -225,6 +236,8 @@ def run_mismatch(
     if run["n_timesteps"] != settings["timesteps"]:
         reasons.append(f"with another budget (n_timesteps: {run['n_timesteps']!r} there, {settings['timesteps']!r} now)")
     there, want = run["hyperparams"], expected["hyperparams"]
+    if algo == "maddpg":
+        there = _grouped(there)  # a folder's runs from 0.1.0 record MADDPG's settings flat
     keys = [k for k in dict.fromkeys([*want, *there]) if k not in UNCHECKED_HYPERPARAMS]
     changed = _differences(there, want, keys) + _differences(run, expected, ["policy_kwargs"])
     if changed:

@@ -81,14 +81,37 @@ def summarize(results: Mapping[str, Mapping[int, Mapping[str, Any] | None]]) -> 
             complete = np.isfinite(values).all()
             row[f"{prefix}_mean"], row[f"{prefix}_std"] = mean_std(values) if complete else (math.nan,) * 2
             row[f"{prefix}_ci_low"], row[f"{prefix}_ci_high"] = bootstrap_ci(values) if complete else (math.nan,) * 2
-        if not bad:
-            row["status"] = "ok"
-        elif not good:
-            row["status"] = "diverged"
-        else:
-            row["status"] = f"diverged on seed{'s' if len(bad) > 1 else ''} {', '.join(map(str, bad))}"
+        row["status"] = _row_status(per_seed, bad, good)
         rows.append(row)
     return rows
+
+
+FAILED = "failed"  # the key of a failed task's result: {"failed": "what went wrong"}
+
+
+def is_failed(result: Mapping[str, Any] | None) -> bool:
+    """Whether a seed's result is a task that failed in a parallel run (``{"failed": message}``: a worker
+    raised or was killed; the next call runs it again), rather than an evaluation.
+
+    :param result: as :func:`summarize` takes it
+    """
+    return isinstance(result, Mapping) and FAILED in result
+
+
+def _seed_status(result: Mapping[str, Any] | None) -> str:
+    return "ok" if is_scored(result) else ("failed" if is_failed(result) else "diverged")
+
+
+def _row_status(per_seed: Mapping[int, Mapping[str, Any] | None], bad: list[int], good: Mapping[int, Any]) -> str:
+    """``ok``; ``diverged`` or ``failed`` (every seed); else what went wrong on which seeds, ``; ``-joined."""
+    parts = []
+    for what in ("diverged", "failed"):
+        seeds = [s for s in bad if _seed_status(per_seed[s]) == what]
+        if seeds and not good and len(seeds) == len(bad):
+            return what
+        if seeds:
+            parts.append(f"{what} on seed{'s' if len(seeds) > 1 else ''} {', '.join(map(str, seeds))}")
+    return "; ".join(parts) or "ok"
 
 
 def _csv_value(value: Any) -> Any:
@@ -105,7 +128,7 @@ def format_cell(row: Mapping[str, Any], prefix: str, fmt: str) -> str:
     """
     mean, std = row[f"{prefix}_mean"], row[f"{prefix}_std"]
     if math.isnan(mean):
-        return "diverged" if not row["n_seeds"] else MISSING
+        return ("failed" if row["status"] == "failed" else "diverged") if not row["n_seeds"] else MISSING
     return f"{mean:{fmt}} ± {std:{fmt}}"
 
 
@@ -120,7 +143,7 @@ def format_interval(row: Mapping[str, Any], prefix: str, fmt: str) -> str:
     """
     mean = row[f"{prefix}_mean"]
     if math.isnan(mean):
-        return "diverged" if not row["n_seeds"] else MISSING
+        return ("failed" if row["status"] == "failed" else "diverged") if not row["n_seeds"] else MISSING
     if row["n_seeds"] < 2:
         return f"{mean:{fmt}} [n/a]"
     return f"{mean:{fmt}} [{row[f'{prefix}_ci_low']:{fmt}}, {row[f'{prefix}_ci_high']:{fmt}}]"
@@ -213,7 +236,7 @@ def long_rows(results: Mapping[str, Mapping[int, Mapping[str, Any] | None]], sce
     One row per controller, seed and metric (:data:`METRICS` then :data:`EMISSION_METRICS`, by evaluate()'s
     key), in the table's order. ``value`` is the evaluation's, empty where it has none (a diverged training,
     a NaN, an emission an older evaluation lacks); ``status`` is ``ok`` where the seed counts in the table
-    (:func:`is_scored`), else ``diverged``.
+    (:func:`is_scored`), ``failed`` where its task failed (:func:`is_failed`), else ``diverged``.
 
     :param results: controller -> seed -> evaluate()'s result (as read back from JSON) or None
     :param scenario: the comparison's network, as its table names it
@@ -221,7 +244,7 @@ def long_rows(results: Mapping[str, Mapping[int, Mapping[str, Any] | None]], sce
     rows = []
     for controller, per_seed in results.items():
         for seed, result in per_seed.items():
-            status = "ok" if is_scored(result) else "diverged"
+            status = _seed_status(result)
             for key, *_ in (*METRICS, *EMISSION_METRICS):
                 rows.append([scenario, controller, seed, key, _long_value((result or {}).get(key)), status])
     return rows

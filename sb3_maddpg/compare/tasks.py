@@ -82,6 +82,42 @@ def train_learner(
     return False
 
 
+def finished_training(folder: ComparisonFolder, algo: str, seed: int, retrain: bool = False) -> bool:
+    """Whether a training is done: its model.zip is there (and is not to be retrained), or its diverged.json.
+
+    :param folder: the comparison's files
+    :param algo: a registered learner's name
+    :param seed: the training seed
+    :param retrain: the run there is to be trained again
+    """
+    return folder.diverged(algo, seed).is_file() or (folder.model(algo, seed).is_file() and not retrain)
+
+
+def finished_evaluation(
+    folder: ComparisonFolder, controller: str, settings: Mapping[str, Any], seed: int
+) -> tuple[bool, dict[str, Any] | None]:
+    """(True, its result) if an evaluation is done (the result None for a learner whose training diverged),
+    else (False, None).
+
+    :param folder: the comparison's files
+    :param controller: a rule-based controller's name or a learner's
+    :param settings: from :func:`~sb3_maddpg.compare.settings.resolve_settings`
+    :param seed: the evaluation seed
+    """
+    path = folder.evaluation(controller, seed)
+    learner = controller in algos.ALGOS
+    if learner and folder.diverged(controller, seed).is_file():
+        return True, None
+    model = folder.policy(controller, seed, settings.get("load_best", False)) if learner else None
+    # A model retrained after its evaluation (e.g. its folder was replaced), or another model file of
+    # the run (load_best switched), makes that evaluation stale.
+    if path.is_file() and (model is None or path.stat().st_mtime >= model.stat().st_mtime):
+        done = read_json_object(path, "an evaluation's result", "delete it, and compare evaluates it again")
+        if model is None or Path(done.get("model") or "").name == model.name:
+            return True, done
+    return False, None
+
+
 def evaluate_controller(
     folder: ComparisonFolder, controller: str, settings: Mapping[str, Any], seed: int, network: Network
 ) -> dict[str, Any] | None:
@@ -93,17 +129,11 @@ def evaluate_controller(
     :param seed: the evaluation seed (a learner's model of the same training seed is used)
     :param network: the comparison's network
     """
+    done, result = finished_evaluation(folder, controller, settings, seed)
+    if done:
+        return result
     path = folder.evaluation(controller, seed)
-    learner = controller in algos.ALGOS
-    if learner and folder.diverged(controller, seed).is_file():
-        return None
-    model = folder.policy(controller, seed, settings.get("load_best", False)) if learner else None
-    # A model retrained after its evaluation (e.g. its folder was replaced), or another model file of
-    # the run (load_best switched), makes that evaluation stale.
-    if path.is_file() and (model is None or path.stat().st_mtime >= model.stat().st_mtime):
-        done = read_json_object(path, "an evaluation's result", "delete it, and compare evaluates it again")
-        if model is None or Path(done.get("model") or "").name == model.name:
-            return done
+    model = folder.policy(controller, seed, settings.get("load_best", False)) if controller in algos.ALGOS else None
     target = str(model) if model is not None else controller
     # per_light for the heat-map; finished evaluations of older folders, without it, are reused as they are
     result = evaluate(target, network, seed=seed, env_kwargs=settings["env_kwargs"], per_light=True)

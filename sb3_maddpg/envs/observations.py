@@ -33,8 +33,8 @@ class LaneReadings:
     :param halting: halting vehicles (speed < 0.1 m/s) on each lane (queue)
     :param waiting: sum of the waiting times of the vehicles on each lane (s)
     :param first_wait: waiting time of the front vehicle of each lane (s)
-    :param co2: CO2 emitted by the vehicles on each lane in the last simulation second (mg/s); read
-        only for the ``"co2"`` reward, else None
+    :param co2: CO2 emitted by the vehicles on each lane since the last reading (mg); added up only
+        for the ``"co2"`` reward, else None
     """
 
     vehicles: np.ndarray

@@ -119,10 +119,6 @@ class NetworkRenderer:
         lanes = [lane for lane in best if lane in self._stop_line]
         return [self._stop_line[lane] for lane in lanes], [STATE_COLOURS.get(best[lane], OTHER_STATE) for lane in lanes]
 
-    def close(self) -> None:
-        """Release the figure."""
-        self.figure.clear()
-
 
 def _rank(letter: str) -> int:
     return STATE_RANK.index(letter) if letter in STATE_RANK else len(STATE_RANK)

@@ -8,8 +8,9 @@
 - ``"pressure"``: vehicles on the outgoing lanes minus vehicles on the incoming lanes.
 - ``"diff-waiting-time"``: the decrease of the incoming lanes' summed waiting time since the last
   decision, in units of 100 s (sumo-rl's default reward, on lane waiting times).
-- ``"co2"``: minus the CO2 that the vehicles on the incoming lanes emitted in the last simulation
-  second (g/s; SUMO's HBEFA model of their vehicle types): idling and stop-and-go cost the most.
+- ``"co2"``: minus the CO2 (g) that the vehicles on the incoming lanes emitted since the last
+  decision, second by second (SUMO's HBEFA model of their vehicle types): idling and stop-and-go
+  cost the most.
 
 Every reward is multiplied by ``reward_scale`` (the paper's r_c).
 """
@@ -142,7 +143,7 @@ class RewardFunction:
         elif self.kind == "pressure":
             r = np.add.reduceat(readings.vehicles[self._out_cat], self._out_starts) - self._per_agent(readings.vehicles)
         elif self.kind == "co2":
-            r = -self._per_agent(readings.co2) / 1000.0  # mg/s -> g/s
+            r = -self._per_agent(readings.co2) / 1000.0  # mg -> g
         else:
             wait = self._per_agent(readings.waiting)
             r = (self._last_wait - wait) / 100.0

@@ -3,12 +3,13 @@
 Counting them means starting SUMO on the network (the green phases are read from its programs, as
 the env does), a few tenths of a second per network; ``sb3-maddpg scenarios`` lists ten. The counts
 are kept in the user's cache folder (``$XDG_CACHE_HOME/sb3-maddpg``, else ``~/.cache/sb3-maddpg``)
-under the SHA-256 of the net file, so the listing answers at once after its first run and an edited
-network is counted again. A cache that cannot be read or written is ignored.
+under the SHA-256 of the net file and SUMO's version, so the listing answers at once after its first
+run, and an edited network or another SUMO is counted again. A cache that cannot be read or written is ignored.
 """
 
 from __future__ import annotations
 
+import importlib.metadata
 import json
 import os
 from pathlib import Path
@@ -43,7 +44,7 @@ def green_phases(scenario: str) -> tuple[int, ...]:
 
     path = cache_path()
     cached = _read(path)
-    key = f"{scenario}:{sha256(get_scenario(scenario).net_file)}"
+    key = f"{scenario}:{sha256(get_scenario(scenario).net_file)}:sumo-{importlib.metadata.version('eclipse-sumo')}"
     counts = cached.get(key)
     if isinstance(counts, list) and all(isinstance(n, int) for n in counts):
         return tuple(counts)

@@ -236,6 +236,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.render_title = ""  # what rgb_array frames name (the controller), set by whoever drives the env
         self._net_file = net
         self._renderer: NetworkRenderer | None = None
+        self._last_frame: np.ndarray | None = None
         self.sumo_seed = sumo_seed
         self.record_queues = record_queues
         self.on_sim_error = on_sim_error
@@ -286,6 +287,8 @@ class TrafficSignalEnv(ParallelEnv):
             reward, self._in_idx, self._out_idx, lane_priorities(self.signals, priority_lanes), reward_weights, reward_scale
         )
         self._sim: Simulation | None = None
+        # mg of CO2 emitted on each raw lane since the last reading: added up only for the "co2" reward
+        self._emitted: np.ndarray | None = np.zeros(len(raw)) if reward == "co2" else None
         self._rng = np.random.default_rng(sumo_seed)
         self.queue_history: list[float] = []
         self.lane_queue_history: list[np.ndarray] = []  # per second, the halting vehicles of each controlled lane
@@ -386,9 +389,12 @@ class TrafficSignalEnv(ParallelEnv):
         api = self._sim.start()
         try:
             if self.backend == "traci":
+                variables = [v for v in LANE_GETTERS if v != CO2_EMISSION or self._emitted is not None]
                 for lane in self._raw_lanes:
-                    api.lane.subscribe(lane, list(LANE_GETTERS))
+                    api.lane.subscribe(lane, variables)
             self._reset_signal_state()
+            if self._emitted is not None:
+                self._emitted[:] = 0.0
             if self.signal_control == "agents":
                 for s in self.signals:
                     api.trafficlight.setRedYellowGreenState(s.tls_id, s.green_states[0])
@@ -458,11 +464,14 @@ class TrafficSignalEnv(ParallelEnv):
         """
         if self.render_mode != "rgb_array":
             return None
+        if self._sim is None or not self._sim.running:  # closed, or restarted after a SUMO failure: the last view
+            return self._last_frame
         if self._renderer is None:
             queue_lanes = list(dict.fromkeys(lane for s in self.signals for lane in s.in_lanes))
             self._renderer = NetworkRenderer(self._net_file, self.possible_agents, queue_lanes)
         self._renderer.title = self.render_title
-        return self._renderer.frame(self._api, self.sim_time)
+        self._last_frame = self._renderer.frame(self._api, self.sim_time)
+        return self._last_frame
 
     def close(self) -> None:
         """Close the simulation (idempotent); SUMO writes its output files now."""
@@ -553,10 +562,11 @@ class TrafficSignalEnv(ParallelEnv):
                 self._green_since[i] = now
 
     def _advance(self, now: float, target: float) -> None:
-        """Simulate up to ``target``, ending yellows on time; one second at a time when recording queues."""
+        """Simulate up to ``target``, ending yellows on time; one second at a time when recording queues or
+        adding up the lanes' CO2 (the ``"co2"`` reward)."""
         api = self._api
         yellow = self._yellow_until
-        if self.record_queues:
+        if self.record_queues or self._emitted is not None:
             stops = [float(t) for t in range(int(now) + 1, int(target) + 1)]
         else:
             stops = [*sorted(set(yellow[(yellow > now) & (yellow < target)].tolist())), target]
@@ -568,6 +578,8 @@ class TrafficSignalEnv(ParallelEnv):
                 api.trafficlight.setRedYellowGreenState(s.tls_id, s.green_states[self._next_phase[i]])
                 self._phase[i] = self._next_phase[i]
                 self._green_since[i] = t
+            if self._emitted is not None:
+                self._emitted += self._lane_values(CO2_EMISSION)[0]  # mg/s over this one-second step
             if self.record_queues:
                 (halting,) = self._lane_values(VEH_HALTING)
                 controlled = halting[self._controlled]
@@ -599,7 +611,9 @@ class TrafficSignalEnv(ParallelEnv):
     def _read_lanes(self) -> LaneReadings:
         api, raw = self._api, self._raw_lanes
         vehicles, halting, waiting = self._lane_values(VEH_NUMBER, VEH_HALTING, WAITING_TIME)
-        co2 = self._lane_values(CO2_EMISSION)[0] if self.reward_fn.kind == "co2" else None  # read only when used
+        co2 = None
+        if self._emitted is not None:  # the CO2 emitted since the last reading, then counted from zero again
+            co2, self._emitted = self._emitted, np.zeros(len(raw))
         first_wait = np.zeros(len(raw))
         # Only a halting vehicle has a waiting time, so lanes without one need no look-up.
         for i in np.flatnonzero(halting):
@@ -624,6 +638,11 @@ class TrafficSignalEnv(ParallelEnv):
         """The vehicles that are due but could not enter the network yet, with their delay so far (s)."""
         api = self._api
         return {v: float(api.vehicle.getDepartDelay(v)) for v in api.simulation.getPendingVehicles()}
+
+    def all_light_lanes(self) -> dict[str, tuple[str, ...]]:
+        """Every traffic light of the network, an agent or not (``tls_ids``), -> the incoming lanes it controls."""
+        api = self._api
+        return {tls: tuple(dict.fromkeys(api.trafficlight.getControlledLanes(tls))) for tls in api.trafficlight.getIDList()}
 
     def pending_routes(self) -> dict[str, tuple[str, ...]]:
         """The edges SUMO routed each vehicle still waiting to enter along (a trip is routed at its first try)."""

@@ -145,6 +145,7 @@ def per_light_metrics(
     lanes: Sequence[str],
     lane_queues: np.ndarray,
     entry_waits: Mapping[str, EntryWait] | None = None,
+    other_approaches: Collection[str] = (),
 ) -> dict[str, Any]:
     """Each light's figures and its approaches' (see the module docstring).
 
@@ -154,10 +155,13 @@ def per_light_metrics(
     :param lane_queues: ``[seconds, lanes]`` halting vehicles of each lane, every simulation second
     :param entry_waits: vehicle id -> its wait to enter and route, for every vehicle of the episode (None: no
         entry wait is charged)
+    :param other_approaches: the approaches of the network's other lights (not among ``lights``, e.g. with
+        ``tls_ids``): a vehicle whose first approach is one of theirs queued at their light, not at these
     """
     column = {lane: i for i, lane in enumerate(lanes)}
     queues = np.asarray(lane_queues, dtype=np.float64).reshape(-1, len(lanes))
-    charges = charge_entry_waits(entry_waits or {}, {lane_edge(lane) for in_lanes in lights.values() for lane in in_lanes})
+    approaches = {lane_edge(lane) for in_lanes in lights.values() for lane in in_lanes} | set(other_approaches)
+    charges = charge_entry_waits(entry_waits or {}, approaches)  # what lands on other lights' approaches is not reported
     empty = dict.fromkeys(EDGE_FIELDS, 0.0)
     report: dict[str, Any] = {}
     for tls, in_lanes in lights.items():
@@ -190,7 +194,7 @@ def per_light_table(per_light: Mapping[str, Any]) -> str:
     rows = sorted(per_light.items(), key=lambda item: -_sortable(item[1]["delay_mean"]))
     width = max([5, *(min(len(tls), ID_WIDTH) for tls in per_light)])
     header = (
-        f"{'light':<{width}} {'delay s/veh':>11} {'entry':>7} {'queue':>7} {'max queue':>9} {'through':>8} {'held':>5}"
+        f"{'light':<{width}} {'delay s/veh':>11} {'entry':>7} {'queue veh':>9} {'max queue':>9} {'through':>8} {'held':>5}"
         "  worst approach (delay, entry)"
     )
     lines = [header, "-" * len(header)]
@@ -199,7 +203,7 @@ def per_light_table(per_light: Mapping[str, Any]) -> str:
         approach = light["approaches"].get(worst, {})
         worst_text = f"{_cut(worst)} ({approach['delay_mean']:.1f}, {approach['entry_delay']:.1f})" if worst else "-"
         lines.append(
-            f"{_cut(tls):<{width}} {light['delay_mean']:>11.2f} {light['entry_delay']:>7.2f} {light['queue_mean']:>7.2f} "
+            f"{_cut(tls):<{width}} {light['delay_mean']:>11.2f} {light['entry_delay']:>7.2f} {light['queue_mean']:>9.2f} "
             f"{light['queue_max']:>9.0f} {light['throughput']:>8d} {light['held']:>5d}  {worst_text}"
         )
     return "\n".join(lines)

@@ -17,7 +17,7 @@ from sb3_maddpg.envs.network import NETWORK_KEYS, Network
 from sb3_maddpg.envs.scenarios import planned_routes, planned_vehicles
 from sb3_maddpg.evaluation.metrics import episode_metrics, read_teleports, read_tripinfo
 from sb3_maddpg.evaluation.models import check_controller_file, load_model, model_env_kwargs, model_network
-from sb3_maddpg.evaluation.per_light import EntryWait, per_light_metrics, read_edge_data, read_entry_waits
+from sb3_maddpg.evaluation.per_light import EntryWait, lane_edge, per_light_metrics, read_edge_data, read_entry_waits
 from sb3_maddpg.evaluation.pretrained import is_pretrained, load_pretrained, pretrained_env_kwargs
 from sb3_maddpg.evaluation.video import FrameSampler, check_video, video_writer
 
@@ -74,7 +74,11 @@ def _not_entered(traffic: Any, trips: dict[str, np.ndarray], pending: dict[str, 
 
 
 def _per_light(
-    traffic: Any, outputs: dict[str, Path], not_entered: dict[str, float], pending_routes: dict[str, tuple[str, ...]]
+    traffic: Any,
+    outputs: dict[str, Path],
+    not_entered: dict[str, float],
+    pending_routes: dict[str, tuple[str, ...]],
+    light_lanes: dict[str, tuple[str, ...]],
 ) -> dict[str, Any]:
     """The per-light figures, each vehicle's wait to enter charged to the first approach on its route."""
     entry_waits = read_entry_waits(outputs["tripinfo"], outputs["vehroutes"])
@@ -83,8 +87,10 @@ def _per_light(
     routes = {**(planned_routes(traffic.route_files) if late else {}), **pending_routes}
     entry_waits.update({vid: EntryWait(wait, routes.get(vid, ())) for vid, wait in not_entered.items()})
     lights = {s.tls_id: s.in_lanes for s in traffic.signals}
+    others = {lane_edge(lane) for tls, lanes in light_lanes.items() if tls not in lights for lane in lanes}
     history = np.array(traffic.lane_queue_history)
-    return per_light_metrics(lights, read_edge_data(outputs["edges"]), traffic.controlled_lanes, history, entry_waits)
+    edges = read_edge_data(outputs["edges"])
+    return per_light_metrics(lights, edges, traffic.controlled_lanes, history, entry_waits, others)
 
 
 def _network(controller: str | Predictor, scenario: str | Network | None, files: dict[str, Any]) -> Network:
@@ -110,6 +116,7 @@ def evaluate(
     seed: int = 0,
     env_kwargs: dict[str, Any] | None = None,
     per_light: bool = False,
+    emissions: bool = True,
     video: str | Path | None = None,
     video_every: int | None = None,
 ) -> dict[str, Any]:
@@ -128,6 +135,8 @@ def evaluate(
     :param env_kwargs: further arguments of :func:`sb3_maddpg.make_env` (preset, begin, end, route_file, tls_ids, ...)
     :param per_light: add ``per_light``: delay, queue and throughput per light and per approach
         (:mod:`sb3_maddpg.evaluation.per_light`)
+    :param emissions: run SUMO's emission device for the CO2, fuel and NOx metrics (off: slightly faster
+        episodes without those keys, what model selection during training uses)
     :param video: record the episode into this ``.mp4`` or ``.gif`` file (the network drawn from its geometry)
     :param video_every: simulation seconds between the video's frames (None: one per decision)
     """
@@ -145,7 +154,7 @@ def evaluate(
         files = {name: Path(tmp) / f"{name}.xml" for name in ("tripinfo", "statistics", "edges", "vehroutes")}
         tripinfo, stats = files["tripinfo"], files["statistics"]
         outputs = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]
-        outputs += ["--statistic-output", str(stats), *EMISSION_ARGS]
+        outputs += ["--statistic-output", str(stats), *(EMISSION_ARGS if emissions else ())]
         if per_light:
             outputs += ["--edgedata-output", str(files["edges"]), "--vehroute-output", str(files["vehroutes"]), *VEHROUTE_ARGS]
         kwargs["sumo_args"] = [*kwargs.get("sumo_args", ()), *outputs]
@@ -173,6 +182,7 @@ def evaluate(
                     writer.append_data(env.render())  # the episode's last state
             pending = traffic.pending_vehicles()
             pending_routes = traffic.pending_routes() if per_light else {}  # read before SUMO closes
+            light_lanes = traffic.all_light_lanes() if per_light else {}
             queue = list(traffic.queue_history)
         finally:
             env.close()  # SUMO writes its outputs on close
@@ -181,5 +191,5 @@ def evaluate(
         waits = np.array(list(not_entered.values()), dtype=np.float64)
         metrics = episode_metrics(trips, waits, queue, read_teleports(stats), traffic.begin, traffic.end)
         if per_light:
-            metrics["per_light"] = _per_light(traffic, files, not_entered, pending_routes)
+            metrics["per_light"] = _per_light(traffic, files, not_entered, pending_routes, light_lanes)
     return {"scenario": network.label, "controller": label, "seed": seed, **metrics}

@@ -390,11 +390,17 @@ class MADDPG(OffPolicyAlgorithm):
         :param custom_objects: objects to replace when unpickling
         :param print_system_info: print the saved and current system info
         :param force_reset: reset the env before training
-        :param kwargs: attributes to change on the loaded model
+        :param kwargs: attributes to change on the loaded model; a dict for a settings group
+            (``exploration=dict(noise_std=0.1)``) changes those fields of the saved group, the others stay
         """
         data = saved_data(path, custom_objects)
         if env is not None:
             check_saved_spaces(data, env, path)
+        for group in (Exploration, ActorUpdate, CriticUpdate):
+            saved, given = data.get(group.group), kwargs.get(group.group)
+            if isinstance(saved, group) and isinstance(given, Mapping):
+                settings_of(group, given)  # its keys and values checked: a one-line error names a wrong one
+                kwargs[group.group] = dataclasses.replace(saved, **given)
         try:
             return super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)
         except (KeyError, AssertionError, zipfile.BadZipFile, EOFError) as e:

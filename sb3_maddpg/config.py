@@ -188,13 +188,12 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
     # Dictionaries of settings merge key by key: a scenario's entry changes the fields it names.
     nested = {
         key: {**merged[key], **own[key]}
-        for key in ("env_kwargs", *(group.group for group in SETTINGS_GROUPS))
+        for key in (group.group for group in SETTINGS_GROUPS)
         if isinstance(merged.get(key), Mapping) and isinstance(own.get(key), Mapping)
     }
-    env_kwargs = {**merged.get("env_kwargs", {}), **own.get("env_kwargs", {})}
+    nested["env_kwargs"] = {**merged.get("env_kwargs", {}), **own.get("env_kwargs", {})}
     merged.update(copy.deepcopy(own))
     merged.update(copy.deepcopy(nested))
-    merged["env_kwargs"] = env_kwargs
     for key in COUNT_KEYS:
         if key in merged:
             merged[key] = int(merged[key])

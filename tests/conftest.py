@@ -7,6 +7,7 @@ libsumo runs one simulation per process, so every env a test opens is closed by 
 from __future__ import annotations
 
 import atexit
+import contextlib
 import gc
 import os
 import shutil
@@ -189,13 +190,22 @@ def tiny_env() -> Iterator[JointTrafficEnv]:
     env.close()
 
 
-@pytest.fixture
-def one_thread() -> Iterator[None]:
+@contextlib.contextmanager
+def torch_on_one_thread() -> Iterator[None]:
     """Torch on one thread, as the training subprocesses (OMP_NUM_THREADS=1): the same float results."""
     threads = th.get_num_threads()
     th.set_num_threads(1)
-    yield
-    th.set_num_threads(threads)
+    try:
+        yield
+    finally:
+        th.set_num_threads(threads)
+
+
+@pytest.fixture
+def one_thread() -> Iterator[None]:
+    """:func:`torch_on_one_thread` for a test."""
+    with torch_on_one_thread():
+        yield
 
 
 class Interrupted(Exception):

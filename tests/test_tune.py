@@ -11,9 +11,8 @@ from pathlib import Path
 import numpy as np
 import optuna
 import pytest
-import torch as th
 import yaml
-from conftest import cli_error
+from conftest import cli_error, torch_on_one_thread
 
 from sb3_maddpg import cli
 from sb3_maddpg import config as cfg
@@ -55,16 +54,12 @@ def journal(out: Path, name: str = "maddpg-tiny") -> optuna.Study:
 def searched(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, str]:
     """A 3-trial `sb3-maddpg tune` on tiny, and what it printed."""
     tmp = tmp_path_factory.mktemp("tune")
-    threads = th.get_num_threads()
-    th.set_num_threads(1)
-    try:
+    with torch_on_one_thread():
         args = ["tune", "--scenario", "tiny", "--trials", "3", "--timesteps", str(2 * EPISODE)]
         with pytest.MonkeyPatch.context() as patch:
             lines: list[str] = []
             patch.setattr(cli.Console, "print", lambda self, line, **kw: lines.append(str(line)))
             assert cli.main([*args, "-c", str(base_file(tmp)), "--out", str(tmp / "out")]) == 0
-    finally:
-        th.set_num_threads(threads)
     return tmp / "out", "\n".join(lines)
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 import torch as th
 import yaml
-from conftest import Interrupted
+from conftest import Interrupted, torch_on_one_thread
 
 from sb3_maddpg import checkpoint
 from sb3_maddpg import compare as cmp
@@ -51,9 +51,7 @@ def weights(path: Path) -> dict[str, th.Tensor]:
 def runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
     """The same MADDPG run on tiny with validation and without."""
     tmp = tmp_path_factory.mktemp("validation")
-    threads = th.get_num_threads()
-    th.set_num_threads(1)
-    try:
+    with torch_on_one_thread():
         validated = config_file(tmp, "validated", validation=VALIDATION)
         announced: list[str] = []
         kwargs = {"config_file": validated, "timesteps": TOTAL, "seed": 3, "progress_bar": False, "announce": announced.append}
@@ -61,8 +59,6 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
         (tmp / "announced.txt").write_text("\n".join(announced))
         plain = config_file(tmp, "plain")
         train("maddpg", "tiny", tmp / "plain", config_file=plain, timesteps=TOTAL, seed=3, progress_bar=False)
-    finally:
-        th.set_num_threads(threads)
     return tmp / "validated", tmp / "plain"
 
 

@@ -22,7 +22,7 @@ from sb3_maddpg.compare.settings import (
     resolve_settings,
 )
 from sb3_maddpg.compare.table import best_controller, is_scored, summarize, write_long_table, write_table
-from sb3_maddpg.compare.tasks import evaluate_controller, train_learner
+from sb3_maddpg.compare.tasks import evaluate_controller, finished_training, train_learner
 from sb3_maddpg.envs.joint_env import make_parallel_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.runs import versions
@@ -121,7 +121,7 @@ def _run_serial(
             for seed in seed_list:
                 bar.step(f"train {algo} (seed {seed})")
                 again = (algo, seed) in retrain
-                fresh = again or (not folder.model(algo, seed).is_file() and not folder.diverged(algo, seed).is_file())
+                fresh = not finished_training(folder, algo, seed, again)
                 with bar.paused() if (fresh and progress) else nullcontext():
                     train_learner(folder, algo, settings, seed, progress, network, retrain=again)
                 bar.done()

@@ -15,7 +15,7 @@ from sb3_maddpg.compare.folder import ComparisonFolder, read_settings, record_na
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import catalogue_settings
 from sb3_maddpg.evaluation.runner import controller_names
-from sb3_maddpg.maddpg.settings import FLAT_SETTINGS
+from sb3_maddpg.maddpg.settings import FLAT_SETTINGS, flat_settings_by_group
 from sb3_maddpg.model_builder import run_hyperparams
 from sb3_maddpg.runs import load_run_config
 
@@ -195,10 +195,8 @@ def _differences(there: Mapping[str, Any], now: Mapping[str, Any], keys: Sequenc
 def _grouped(hyperparams: Mapping[str, Any]) -> dict[str, Any]:
     """MADDPG's hyperparameters with 0.1.0's flat settings (``actor_gradient``, ...) in the groups they moved to."""
     grouped = {k: v for k, v in hyperparams.items() if k not in FLAT_SETTINGS}
-    for key, value in hyperparams.items():
-        if key in FLAT_SETTINGS:
-            cls, field = FLAT_SETTINGS[key]
-            grouped[cls.group] = {**grouped.get(cls.group, {}), field: value}
+    for group, fields in flat_settings_by_group(hyperparams).items():
+        grouped[group] = {**grouped.get(group, {}), **fields}
     return grouped
 
 

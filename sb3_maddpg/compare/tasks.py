@@ -50,12 +50,9 @@ def train_learner(
         :func:`~sb3_maddpg.compare.settings.check_trained_runs`), as ``train --overwrite`` replaces a run: the
         old run stays as it is until the new one has saved its model
     """
-    marker = folder.diverged(algo, seed)
-    if marker.is_file():
-        return False
-    model = folder.model(algo, seed)
-    if model.is_file() and not retrain:
-        return True
+    marker, model = folder.diverged(algo, seed), folder.model(algo, seed)
+    if finished_training(folder, algo, seed, retrain):
+        return not marker.is_file()
     error = None
     try:
         training.train(

@@ -290,7 +290,6 @@ class TrafficSignalEnv(ParallelEnv):
         # mg of CO2 emitted on each raw lane since the last reading: added up only for the "co2" reward
         self._emitted: np.ndarray | None = np.zeros(len(raw)) if reward == "co2" else None
         self._rng = np.random.default_rng(sumo_seed)
-        self.queue_history: list[float] = []
         self.lane_queue_history: list[np.ndarray] = []  # per second, the halting vehicles of each controlled lane
         self.controlled_lanes: tuple[str, ...] = tuple(lanes[i] for i in self._controlled)
         self.episode_seed: int | None = None
@@ -334,6 +333,11 @@ class TrafficSignalEnv(ParallelEnv):
     def sim_time(self) -> float:
         """Current simulation time (s)."""
         return float(self._api.simulation.getTime())
+
+    @property
+    def queue_history(self) -> list[float]:
+        """With ``record_queues``: every simulation second, the mean halting vehicles per controlled lane."""
+        return [float(halting.mean()) for halting in self.lane_queue_history]
 
     @property
     def phases(self) -> np.ndarray:
@@ -405,7 +409,7 @@ class TrafficSignalEnv(ParallelEnv):
         except SIMULATION_FAILURES as exc:
             raise self._failure(exc) from None
         self.reward_fn.reset(readings)
-        self.queue_history, self.lane_queue_history = [], []
+        self.lane_queue_history = []
         self._teleports, self._still_since = 0, None
         self.agents = list(self.possible_agents)
         self._last_obs = self._observe(readings, self._last_time)
@@ -582,9 +586,7 @@ class TrafficSignalEnv(ParallelEnv):
                 self._emitted += self._lane_values(CO2_EMISSION)[0]  # mg/s over this one-second step
             if self.record_queues:
                 (halting,) = self._lane_values(VEH_HALTING)
-                controlled = halting[self._controlled]
-                self.queue_history.append(float(controlled.mean()))
-                self.lane_queue_history.append(controlled)
+                self.lane_queue_history.append(halting[self._controlled])
         if self.signal_control == "program":
             self._read_program_phases()
 

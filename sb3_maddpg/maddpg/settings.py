@@ -145,15 +145,28 @@ FLAT_SETTINGS: dict[str, tuple[type[Exploration | ActorUpdate | CriticUpdate], s
 }
 
 
+def flat_settings_by_group(values: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
+    """0.1.0's flat settings among ``values`` (a model's attributes, a run's recorded hyperparameters), by
+    the group they moved to: ``{"actor_gradient": "expected"}`` -> ``{"actor_update": {"gradient": "expected"}}``.
+
+    :param values: names -> values, flat settings among them or not
+    """
+    groups: dict[str, dict[str, Any]] = {}
+    for name, value in values.items():
+        if name in FLAT_SETTINGS:
+            cls, field = FLAT_SETTINGS[name]
+            groups.setdefault(cls.group, {})[field] = value
+    return groups
+
+
 def upgrade_flat_settings(attributes: dict[str, Any]) -> None:
     """Move 0.1.0's flat settings among a model's attributes (a loaded model's, ``load``'s keywords) into their groups.
 
     :param attributes: the model's ``__dict__``, changed in place
     """
-    changes: dict[type, dict[str, Any]] = {}
+    changes = flat_settings_by_group(attributes)
     for name in [key for key in attributes if key in FLAT_SETTINGS]:
-        cls, field = FLAT_SETTINGS[name]
-        changes.setdefault(cls, {})[field] = attributes.pop(name)
+        del attributes[name]
     for cls in (Exploration, ActorUpdate, CriticUpdate):
         group = settings_of(cls, attributes.get(cls.group))
-        attributes[cls.group] = dataclasses.replace(group, **changes.get(cls, {}))
+        attributes[cls.group] = dataclasses.replace(group, **changes.get(cls.group, {}))

@@ -20,6 +20,7 @@ nav:
   - Metrics: metrics.md
   - Results: results.md
   - Ablations: ablations.md
+  - Training speed: speed.md
   - Your own network: own-network.md
   - Reliability: reliability.md
   - CLI reference: cli.md

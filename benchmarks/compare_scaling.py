@@ -13,7 +13,9 @@ tables (results.csv, results_long.csv) are the serial run's, digit for digit. Th
 from __future__ import annotations
 
 import argparse
+import csv
 import importlib.util
+import resource
 import subprocess
 import sys
 import tempfile
@@ -21,6 +23,7 @@ import time
 from pathlib import Path
 
 from sb3_maddpg.envs.scenarios import catalogue_settings
+from sb3_maddpg.validation import validation_seconds
 
 TABLES = ("results.csv", "results_long.csv")
 
@@ -34,6 +37,14 @@ def episode_decisions(scenario: str) -> int:
     return int((settings["end"] - settings["begin"]) // settings["delta_time"])
 
 
+CPU: dict[str, float] = {}  # each run's CPU seconds, by its options
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def timed_compare(out: Path, base: list[str], extra: list[str]) -> float:
     """Run ``sb3-maddpg compare`` into ``out``; its wall time in seconds (exits on a failed run).
 
@@ -42,12 +53,32 @@ def timed_compare(out: Path, base: list[str], extra: list[str]) -> float:
     :param extra: ``--jobs N`` or ``--ray``
     """
     command = [sys.executable, "-m", "sb3_maddpg.cli", "compare", *base, *extra, "--out", str(out), "--no-progress"]
-    start = time.perf_counter()
+    start, before = time.perf_counter(), _children_cpu()
     done = subprocess.run(command, capture_output=True, text=True)
     seconds = time.perf_counter() - start
+    # CPU seconds of the compare and its workers (Ray's are not its children: a --ray run counts its driver only)
+    CPU[" ".join(extra)] = _children_cpu() - before
     if done.returncode != 0:
         sys.exit(f"{' '.join(extra) or 'serial'} failed ({done.returncode}): {done.stderr.strip() or done.stdout[-2000:]}")
     return seconds
+
+
+def print_task_costs(out: Path, wall: float) -> None:
+    """Each training's seconds in the serial run (its learning curve's last ``time_s``, validation
+    included), and what the rest took (evaluations, start-up): the per-task costs a cluster plan needs.
+
+    :param out: the serial comparison's folder
+    :param wall: its wall time
+    """
+    trainings = 0.0
+    for curve in sorted((out / "models").glob("*/seed*/learning_curve.csv")):
+        with curve.open() as file:
+            rows = list(csv.DictReader(file))
+        seconds = float(rows[-1]["time_s"]) if rows else 0.0
+        trainings += seconds
+        run = curve.parent
+        print(f"    training {run.parent.name} {run.name}: {seconds:.1f} s ({validation_seconds(run):.1f} s of it validating)")
+    print(f"    the rest (evaluations, start-up): {wall - trainings:.1f} s")
 
 
 def main() -> None:
@@ -81,7 +112,10 @@ def main() -> None:
                 sys.exit(f"{out} exists: give a fresh --out")
             seconds[name] = timed_compare(out, base, extra)
             tables[name] = [(out / t).read_text() for t in TABLES]
-            print(f"  {name:<24} {seconds[name]:8.1f} s", flush=True)
+            cores = CPU[" ".join(extra)] / seconds[name]
+            print(f"  {name:<24} {seconds[name]:8.1f} s, {cores:.2f} cores busy on average", flush=True)
+            if i == 0:
+                print_task_costs(out, seconds[name])
 
     serial, parallel = list(runs)[:2]
     print(f"\n{'run':<24} {'wall (s)':>9} {'vs --jobs 1':>12} {'vs ' + parallel:>12}  same tables as --jobs 1")

@@ -5,8 +5,8 @@ For each scenario, runs (or resumes) ``sb3-maddpg compare`` with the default con
 controller beside RESCO's published numbers (Ault & Sharon 2021, raw results; step 10 s, yellow 3 s)
 and the issue's target for MADDPG, with the training time MADDPG took on this machine.
 
-    OMP_NUM_THREADS=1 python benchmarks/quality.py --scenarios cologne8 --out runs/quality
-    OMP_NUM_THREADS=1 python benchmarks/quality.py --scenarios cologne8,paper-standin,grid4x4,ingolstadt21 --out runs/quality
+    python benchmarks/quality.py --scenarios cologne8 --out runs/quality
+    python benchmarks/quality.py --scenarios cologne8,paper-standin,grid4x4,ingolstadt21 --out runs/quality
 
 A scenario that is already complete in OUT is only re-tabulated, so the table can be rebuilt at no cost.
 Learners whose configuration validates on held-out seeds (``validation``, configs/maddpg.yml's

@@ -270,14 +270,24 @@ class ResumableCheckpointCallback(BaseCallback):
     :param every: network decisions between checkpoints
     :param curve: the run's learning curve (its CSV is copied, its counters saved)
     :param extras: further run files to save with each checkpoint (see :func:`save_checkpoint`)
+    :param before_save: called before each checkpoint is saved (the validations under way write their rows
+        and ``best_model.zip``, which the checkpoint keeps)
     """
 
-    def __init__(self, root: Path, every: int, curve: LearningCurveCallback, extras: Sequence[Path] = ()) -> None:
+    def __init__(
+        self,
+        root: Path,
+        every: int,
+        curve: LearningCurveCallback,
+        extras: Sequence[Path] = (),
+        before_save: Callable[[], None] | None = None,
+    ) -> None:
         super().__init__()
         self.root = root
         self.every = every
         self.curve = curve
         self.extras = tuple(extras)
+        self.before_save = before_save
 
     def _decisions(self) -> int:
         return self.model.num_timesteps // self.curve.steps_per_decision
@@ -292,6 +302,8 @@ class ResumableCheckpointCallback(BaseCallback):
             check_finite(
                 self.model, f"the last good checkpoint is kept in {self.root}" if earlier else "no checkpoint was saved"
             )
+            if self.before_save is not None:
+                self.before_save()
             curve_state = {"episodes": self.curve.episodes, "elapsed": self.curve.elapsed}
             save_checkpoint(self.root, self.model, decisions, self.curve.path, curve_state, self.extras)
             self._next = (decisions // self.every + 1) * self.every

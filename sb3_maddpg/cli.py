@@ -176,6 +176,9 @@ def cmd_train(args: argparse.Namespace, console: Console) -> None:
             overwrite=args.overwrite,
             progress_bar=not args.no_progress,
             verbose=args.verbose,
+            threads=args.threads,
+            device=args.device,
+            inline_validation=args.inline_validation,
             announce=lambda line: console.print(line, soft_wrap=True, markup=False, highlight=False),
         )
     except KeyboardInterrupt:
@@ -292,6 +295,14 @@ def _terminate(signum: int, frame: Any) -> None:
     raise Terminated
 
 
+def _threads(value: str) -> int | str:
+    if value == "auto":
+        return value
+    if not value.isdigit() or int(value) < 1:
+        raise argparse.ArgumentTypeError(f"give a whole number >= 1 or auto, got {value!r}")
+    return int(value)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``sb3-maddpg``."""
     parser = argparse.ArgumentParser(prog="sb3-maddpg", description=DESCRIPTION)
@@ -352,6 +363,25 @@ def build_parser() -> argparse.ArgumentParser:
         "--overwrite",
         action="store_true",
         help="replace a finished run in --out (it stays as it is until the new run has saved its model)",
+    )
+    tr.add_argument(
+        "--device",
+        help="where the networks train: cpu, cuda, cuda:N or auto (CUDA when the machine has it); default: the entry's "
+        "device, else auto. A CUDA device on a machine without one is an error",
+    )
+    tr.add_argument(
+        "--threads",
+        type=_threads,
+        default="auto",
+        metavar="N|auto",
+        help="torch's threads (default auto: the cores that other work leaves free when the run starts; OMP_NUM_THREADS "
+        "wins; recorded in config.yml, and a resumed run takes the same count)",
+    )
+    tr.add_argument(
+        "--inline-validation",
+        action="store_true",
+        help="play the entry's validation episodes in the training process, through traci (default: in a process of "
+        "their own, through libsumo, while the training goes on; the scores are the same)",
     )
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (0, 1, 2)")

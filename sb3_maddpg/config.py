@@ -25,7 +25,17 @@ import yaml
 from stable_baselines3.common.utils import LinearSchedule
 
 # MAX_SEED and check_seed (with ConfigError and did_you_mean) stay importable from here, as before.
-from sb3_maddpg.common.checks import MAX_SEED, ConfigError, check_seed, count, did_you_mean, float_hint, number, whole  # noqa: F401
+from sb3_maddpg.common.checks import (  # noqa: F401
+    MAX_SEED,
+    ConfigError,
+    check_seed,
+    count,
+    device_problem,
+    did_you_mean,
+    float_hint,
+    number,
+    whole,
+)
 from sb3_maddpg.envs.network import NETWORK_KEYS
 from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
 from sb3_maddpg.maddpg.settings import FLAT_SETTINGS, ActorUpdate, CriticUpdate, Exploration, settings_of
@@ -42,7 +52,7 @@ SPECIAL_KEYS = {
 }
 COUNT_KEYS = ("n_timesteps", "n_envs")  # rl-zoo writes them as floats too (`!!float 1e6`)
 # Constructor arguments the training run sets itself.
-RESERVED = {"env", "seed", "tensorboard_log", "verbose", "device", "_init_setup_model"}
+RESERVED = {"env", "seed", "tensorboard_log", "verbose", "_init_setup_model"}
 
 
 MAX_TIMESTEPS = 10**12  # far beyond any run; past it SB3's schedules lose their precision
@@ -261,6 +271,7 @@ VALUE_CHECKS: dict[str, Callable[[Any], str | None]] = {
     "exploration_final_eps": _in_range(0.0, 1.0),
     "n_timesteps": count(1, MAX_TIMESTEPS),
     "n_envs": count(1),
+    "device": device_problem,
 }
 
 

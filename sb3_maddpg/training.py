@@ -28,7 +28,8 @@ from sb3_maddpg.checkpoint import (
     ResumableCheckpointCallback,
     latest_checkpoint,
 )
-from sb3_maddpg.common.checks import check_seed
+from sb3_maddpg.common.checks import check_seed, device_problem
+from sb3_maddpg.common.threads import apply_threads, check_threads
 from sb3_maddpg.common.utils import copy_atomic, write_atomic
 from sb3_maddpg.divergence import CHECK_EVERY, StopOnDivergence, check_finite
 from sb3_maddpg.envs.network import Network
@@ -54,6 +55,8 @@ class _Start:
     checkpoint_every: int | None
     config_file: Path | None = None  # a new run's hyperparameter file
     checkpoint: Checkpoint | None = None  # a resumed run's
+    device: str | None = None  # a resumed run's device, as its config.yml records it
+    threads: int | None = None  # the run's torch threads: a resumed run's, as recorded; a new run's once chosen
 
 
 def train(
@@ -73,6 +76,9 @@ def train(
     verbose: int = 0,
     announce: Callable[[str], None] | None = None,
     on_validation: Callable[[int, float], bool] | None = None,
+    threads: int | str | None = "auto",
+    device: str | None = None,
+    inline_validation: bool = False,
 ) -> Path:
     """Train an algorithm on a network and save everything into ``out_dir``; return the model's path.
 
@@ -111,6 +117,17 @@ def train(
     :param on_validation: with a ``validation`` entry, called after each validation with the network
         decisions so far and the mean delay; False ends the training there (its model is saved as a
         finished run's): how ``sb3-maddpg tune`` prunes a trial
+    :param threads: torch's intra-op threads: ``"auto"``, the cores other work leaves free when the run starts
+        (:mod:`sb3_maddpg.common.threads`; ``OMP_NUM_THREADS`` wins), a count, or None to leave torch's setting
+        as it is. The count is recorded in ``config.yml``; a resumed run takes it again unless given one
+    :param device: where the networks live: ``cpu``, ``cuda``, ``cuda:N`` or ``auto`` (CUDA when there is one),
+        recorded in ``config.yml`` beside the hyperparameters (a resources setting: compare's found runs are
+        not matched on it); None: the entry's ``device``, else ``auto``; a resumed run's own
+    :param inline_validation: play the ``validation`` episodes in the training process (through traci) instead
+        of in a process of their own while the training goes on (the same scores). That process is forked
+        from a server process, which imports the calling script's ``__main__`` module as
+        :mod:`multiprocessing` does: a script that trains at import time needs ``if __name__ == "__main__":``
+        (as SB3's ``SubprocVecEnv`` does)
     """
     # A resumed run's config.yml is read once, here: it names the algorithm and seed when they are not given.
     folder = RunFolder(out_dir, overwrite=overwrite, resume=True) if resume else None
@@ -119,6 +136,10 @@ def train(
     seed = seed if seed is not None else run["seed"] if run is not None else 0
     algo_class = algo_spec(algo).load_class()
     check_seed(seed)
+    problem = device_problem(device) if device is not None else None
+    if problem:
+        raise cfg.ConfigError(f"device must be {problem}, got {device!r}")
+    check_threads(threads)
     if folder is None:
         folder = RunFolder(out_dir, overwrite=overwrite)  # the folder's rules, checked before anything runs
     out = folder.work  # the run's folder, or its stage while it overwrites a finished run
@@ -137,12 +158,15 @@ def train(
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
     n_envs = hyperparams.get("n_envs", 1)
+    # A resumed run keeps the thread count it started on (a count can change a result's last bits).
+    start.threads = apply_threads(start.threads if threads == "auto" and start.threads is not None else threads)
     if announce is not None:
         done = f", from its checkpoint at {checkpoint.step} decisions" if checkpoint is not None else ""
         checks = f", validated on seeds {', '.join(map(str, validation.seeds))}" if validation is not None else ""
+        on = f"torch on {start.threads} thread{'s' if start.threads > 1 else ''}"
         announce(
             f"training {algo} (seed {seed}) on {net.label} with {start.where}: {start.n_timesteps} decisions{done}{checks}, "
-            f"into {folder.out}"
+            f"{on}, into {folder.out}"
         )
     venv = make_training_venv(algo, net, start.settings, n_envs, seed if checkpoint is None else checkpoint.env_seed(seed))
     # SB3 counts a timestep per VecEnv entry: one per network on the joint env, one per agent for the
@@ -153,6 +177,7 @@ def train(
         curve = LearningCurveCallback(curve_path, per_decision, env_id=net.label)
     else:
         curve = LearningCurveCallback(curve_path, per_decision, checkpoint.episodes, checkpoint.state["elapsed"], net.label)
+    validator: ValidationCallback | None = None
     try:
         check_buffer_memory(hyperparams.get("buffer_size", default_value(algo_class, "buffer_size")), venv, start.where)
         with folder.locked():  # after the env: bad input leaves no run folder
@@ -162,24 +187,30 @@ def train(
                 if checkpoint is None:
                     out.mkdir(parents=True, exist_ok=True)
                     folder.clear_unfinished()  # an earlier unfinished run's checkpoints and best model are not this run's
-                    model = build_model(algo_class, hyperparams, venv, seed, verbose, out, start.where)
-                    write_run_config(out, _record(algo, seed, config_key, start))
+                    on = {**hyperparams, "device": device} if device is not None else hyperparams
+                    model = build_model(algo_class, on, venv, seed, verbose, out, start.where)
+                    write_run_config(out, _record(algo, seed, config_key, start, device))
                 else:
                     folder.remove_temporaries()  # validations the kill interrupted
                     checkpoint.restore_envs(venv)
-                    model = checkpoint.load_model(algo_class, venv, verbose=verbose, tensorboard_log=str(out / "tensorboard"))
+                    # the device asked for, else the run's own (recorded, or its entry's)
+                    where = device or start.device or hyperparams.get("device", "auto")
+                    logs = str(out / "tensorboard")
+                    model = checkpoint.load_model(algo_class, venv, verbose=verbose, tensorboard_log=logs, device=where)
                     # The curve as it was at the checkpoint: rows of episodes finished after it are dropped.
                     copy_atomic(checkpoint.folder / "learning_curve.csv", curve_path)
                     checkpoint.restore_extras(out, VALIDATION_FILES)
                     callbacks.append(RestoreRandomState(checkpoint.state))
                 if validation is not None:
                     given = (validation, out, net, start.settings, per_decision, verbose, announce)
-                    callbacks.append(ValidationCallback(*given, proceed=on_validation))
+                    validator = ValidationCallback(*given, proceed=on_validation, inline=inline_validation)
+                    callbacks.append(validator)
                 kept = f"its checkpoints from before are kept in {checkpoints}" if checkpoint_every else "no model was saved"
                 callbacks.append(StopOnDivergence(CHECK_EVERY * per_decision, kept))
                 if checkpoint_every is not None:
                     extras = [out / name for name in VALIDATION_FILES]
-                    callbacks.append(ResumableCheckpointCallback(checkpoints, checkpoint_every, curve, extras))
+                    wait = validator.wait if validator is not None else None
+                    callbacks.append(ResumableCheckpointCallback(checkpoints, checkpoint_every, curve, extras, wait))
                 learning = True
             finally:
                 if not learning and checkpoint is None:
@@ -195,8 +226,12 @@ def train(
             shutil.rmtree(checkpoints, ignore_errors=True)  # the run is complete: nothing is left to resume
             folder.promote()  # an overwrite replaces the finished run only now
     finally:
-        venv.close()
-        curve.close()
+        try:
+            if validator is not None:
+                validator.close()  # an interrupted run's validations under way stop
+        finally:
+            venv.close()
+            curve.close()
     return folder.out / "model.zip"
 
 
@@ -234,13 +269,17 @@ def _resumed(run: dict[str, Any], out: Path, checkpoint_every: int | None, **exp
     # The catalogue's defaults the run started under, if they changed since.
     settings = trained_settings(hyperparams["env_kwargs"], run.get("scenario_settings"), run["scenario"], net.scenario, None)
     every = run.get("checkpoint_every") if checkpoint_every is None else checkpoint_every
-    return _Start(net, hyperparams, settings, int(run["n_timesteps"]), str(where), every, checkpoint=checkpoint)
+    start = _Start(net, hyperparams, settings, int(run["n_timesteps"]), str(where), every, checkpoint=checkpoint)
+    start.device, start.threads = run.get("device"), run.get("threads")
+    return start
 
 
-def _record(algo: str, seed: int, config_key: str | None, start: _Start) -> dict[str, Any]:
+def _record(algo: str, seed: int, config_key: str | None, start: _Start, device: str | None) -> dict[str, Any]:
     """A new run's ``config.yml``."""
     hyperparams, net = start.hyperparams, start.network
     return {
+        "threads": start.threads,  # a resumed run takes the same count again
+        **({"device": str(device)} if device is not None else {}),
         "algo": algo,
         "scenario": net.scenario,
         "seed": seed,

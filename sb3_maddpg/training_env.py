@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from sb3_maddpg.algos import algo_spec
+from sb3_maddpg.common.threads import usable_cores
 from sb3_maddpg.common.wrappers import EpisodeSeeds
 from sb3_maddpg.envs.joint_env import make_env
 from sb3_maddpg.envs.network import Network
@@ -27,6 +29,13 @@ def make_training_venv(algo: str, network: Network, settings: dict[str, Any], n_
     :param seed: base seed (env i gets seed + i); None: no seed (a resumed run restores the envs' seed streams)
     """
     spec = algo_spec(algo)
+    cores = usable_cores()
+    if n_envs > cores:
+        warnings.warn(
+            f"n_envs {n_envs} runs more simulations than this machine's {cores} cores: they take turns, and the run is "
+            f"slower than with n_envs {cores}",
+            stacklevel=2,
+        )
     if spec.own_vec_env is not None:
         return spec.own_vec_env(network, settings, n_envs, seed)
     # The env is built here, so that bad input (also a joint action space too large for DQN) fails in this

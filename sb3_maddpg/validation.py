@@ -15,10 +15,14 @@ network decisions, as the learning curve does) and keep the policy of the
 lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy). ``sb3-maddpg
 compare --load-best`` evaluates the ``best_model.zip`` of the runs that have one.
 
-A validation episode runs in the training process: through traci while the training's own
-simulation holds this process's libsumo, else through libsumo (both give the same traffic). It
-leaves the training's random generators as they were, so a run with validation trains exactly as
-one without.
+A validation saves the policy (a snapshot) and plays it in a fresh process of its own, through
+libsumo, while the training goes on; its row and ``best_model.zip`` are written once it has ended,
+in order. Where its result decides whether the training goes on (``sb3-maddpg tune``'s pruning) the
+training waits for it. With ``inline`` it plays in the training process instead, through traci
+while the training's own simulation holds this process's libsumo (about 3x slower per episode on
+cologne8). Either way a validation scores the same and leaves the training's random generators as
+they were, so a run with validation trains exactly as one without; a checkpoint, and the end of the
+training, wait for the validations under way.
 """
 
 from __future__ import annotations
@@ -29,14 +33,18 @@ import shutil
 import tempfile
 import time
 import warnings
+from collections import deque
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch as th
 from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_maddpg.checkpoint import random_state, set_random_state
+from sb3_maddpg.common.processes import LocalPool, LocalResult, TaskFailed, WorkerDied
 from sb3_maddpg.common.utils import write_atomic
 from sb3_maddpg.config import ValidationSettings
 from sb3_maddpg.envs.errors import SimulationError, SimulationWarning
@@ -61,13 +69,48 @@ def read_rows(path: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(file))
 
 
+def play_candidate(candidate: str, network: Network, seeds: Sequence[int], env_kwargs: Mapping[str, Any]) -> list[Any]:
+    """Each seed's mean delay of a saved candidate, or the one-line reason SUMO failed there.
+
+    :param candidate: the candidate's ``model.zip`` (a copy of the run's ``config.yml`` beside it)
+    :param network: the network the run trains on
+    :param seeds: the validation seeds
+    :param env_kwargs: the training's env settings (and the SUMO backend)
+    """
+    results: list[Any] = []
+    for seed in seeds:
+        try:
+            result = runner.evaluate(candidate, network, seed=seed, env_kwargs=dict(env_kwargs), emissions=False)
+            results.append(float(result["delay_mean"]))
+        except SimulationError as exc:
+            results.append(str(exc))
+    return results
+
+
+def _play_in_worker(*args: Any) -> list[Any]:
+    """:func:`play_candidate` in a validation's own process (a module-level function: the worker imports it)."""
+    th.set_num_threads(1)  # a deterministic policy on one episode: nothing for more threads to do
+    return play_candidate(*args)
+
+
+@dataclass
+class _Pending:
+    """A validation playing in the background: its decisions, its snapshot's folder and its task."""
+
+    decisions: int
+    folder: Path
+    task: LocalResult
+    seconds: float  # what it cost the training so far (saving the snapshot)
+
+
 class ValidationCallback(BaseCallback):
     """Validates the policy on held-out SUMO seeds and keeps the best one as ``best_model.zip``.
 
     ``validation.csv`` has one row per validation: ``timesteps`` (network decisions so far, the
     unit of the learning curve's column), ``delay_mean`` and ``delay_<seed>`` (s/veh, written in
-    full precision), ``seconds`` (the validation's wall-clock time, part of the learning curve's
-    ``time_s``) and ``best`` (1: this policy became ``best_model.zip``). A validation episode that
+    full precision), ``seconds`` (the wall-clock time the validation cost the training, part of the
+    learning curve's ``time_s``: in the background, saving its snapshot and any wait for its end) and
+    ``best`` (1: this policy became ``best_model.zip``). A validation episode that
     SUMO fails scores NaN, with a warning, and the training goes on. A resumed run reads the CSV
     back (restored with the checkpoint) and goes on from its best score; a new run starts without
     one (:func:`sb3_maddpg.training.train` removes an earlier run's files).
@@ -80,7 +123,10 @@ class ValidationCallback(BaseCallback):
     :param verbose: 1: print each validation's result
     :param announce: called with each validation's result instead (the CLI's console)
     :param proceed: called after each validation with its decisions and mean delay; False stops the
-        training there, as a finished one (``sb3-maddpg tune`` prunes a trial so)
+        training there, as a finished one (``sb3-maddpg tune`` prunes a trial so): the training waits for
+        each validation
+    :param inline: play the validations in the training process (through traci beside the training's
+        libsumo) instead of in a process of their own
     """
 
     def __init__(
@@ -93,9 +139,13 @@ class ValidationCallback(BaseCallback):
         verbose: int = 0,
         announce: Callable[[str], None] | None = None,
         proceed: Callable[[int, float], bool] | None = None,
+        inline: bool = False,
     ) -> None:
         super().__init__(verbose)
         self.proceed = proceed
+        self.inline = inline
+        self._pool: LocalPool | None = None
+        self._pending: deque[_Pending] = deque()
         self.announce = announce if announce is not None else print if verbose else None
         self.settings = settings
         self.out_dir = out_dir
@@ -103,6 +153,7 @@ class ValidationCallback(BaseCallback):
         self.env_kwargs = dict(env_kwargs)
         self.steps_per_decision = steps_per_decision
         self.best_delay = np.inf
+        self.last_delay = np.nan  # the mean delay of the last validation written
         self._next = settings.start
         self._last = -1  # decisions at the last validation
 
@@ -123,9 +174,10 @@ class ValidationCallback(BaseCallback):
             self._next = max(self.settings.start, self._last + self.settings.every)
 
     def _on_step(self) -> bool:
+        self._collect(wait=False)
         if self._decisions() >= self._next and any(self.locals.get("dones", ())):
             delay = self.validate()
-            return self.proceed is None or bool(self.proceed(self._last, delay))
+            return self.proceed is None or delay is None or bool(self.proceed(self._last, delay))
         return True
 
     def _on_training_end(self) -> None:
@@ -133,47 +185,95 @@ class ValidationCallback(BaseCallback):
         decisions = self._decisions()
         if decisions >= self.settings.start and decisions != self._last:
             delay = self.validate()
-            if self.proceed is not None:
+            if self.proceed is not None and delay is not None:
                 self.proceed(decisions, delay)
+        self.wait()
 
-    def validate(self) -> float:
-        """Play the current policy on every validation seed, log it, keep it if it is the best; return its mean delay."""
+    def validate(self) -> float | None:
+        """Play the current policy on every validation seed, log it, keep it if it is the best; return its
+        mean delay (None when it plays in the background: its row is written once it has ended)."""
+        self.wait()  # one snapshot at a time: a validation slower than the training's episodes holds it back
         start = time.monotonic()
         decisions = self._decisions()
+        self._last, self._next = decisions, decisions + self.settings.every
+        # Saved beside a copy of config.yml, the candidate loads as `evaluate` loads any trained model.
+        folder = Path(tempfile.mkdtemp(prefix=VALIDATION_TEMP, dir=self.out_dir))
+        try:
+            self.model.save(folder / "model.zip")
+            shutil.copyfile(self.out_dir / "config.yml", folder / "config.yml")
+            if self.inline:
+                return self._record(decisions, folder, self._play_here(folder), time.monotonic() - start)
+        except BaseException:
+            shutil.rmtree(folder, ignore_errors=True)
+            raise
+        self._submit(decisions, folder, time.monotonic() - start)
+        if self.proceed is None:
+            return None  # the training goes on
+        self.wait()
+        return self.last_delay
+
+    def _play_here(self, folder: Path) -> list[Any]:
         # Loading the candidate re-seeds the global generators (SB3's load calls set_random_seed):
         # the training gets its own states back after the validation.
         generators = random_state(self.model)
         try:
-            # Saved beside a copy of config.yml, the candidate loads as `evaluate` loads any trained model.
-            with tempfile.TemporaryDirectory(prefix=VALIDATION_TEMP, dir=self.out_dir) as tmp:
-                candidate = Path(tmp) / "model.zip"
-                self.model.save(candidate)
-                shutil.copyfile(self.out_dir / "config.yml", Path(tmp) / "config.yml")
-                delays = [self._play(candidate, seed) for seed in self.settings.seeds]
-                delay = float(np.mean(delays))
-                best = bool(delay < self.best_delay)  # False for NaN
-                if best:
-                    self.best_delay = delay
-                    os.replace(candidate, self.out_dir / BEST_MODEL)  # same folder: atomic
+            kwargs = {**self.env_kwargs, "backend": "traci" if libsumo_in_use() else "libsumo"}
+            return play_candidate(str(folder / "model.zip"), self.network, self.settings.seeds, kwargs)
         finally:
             set_random_state(self.model, generators)
-        self._append(decisions, delay, delays, time.monotonic() - start, best)
+
+    def _submit(self, decisions: int, folder: Path, seconds: float) -> None:
+        if self._pool is None:
+            self._pool = LocalPool(1, preload=("sb3_maddpg.evaluation.runner",))
+        kwargs = {**self.env_kwargs, "backend": "libsumo"}  # a process of its own
+        args = (str(folder / "model.zip"), self.network, self.settings.seeds, kwargs)
+        self._pending.append(_Pending(decisions, folder, self._pool.apply_async(_play_in_worker, args), seconds))
+
+    def _collect(self, wait: bool) -> None:
+        """Write the rows of the background validations that have ended, in order (``wait``: of all of them)."""
+        while self._pending and (wait or self._pending[0].task.ready()):
+            pending, start = self._pending[0], time.monotonic()
+            try:
+                results = pending.task.get()
+            except WorkerDied as exc:  # its process was killed: the training goes on
+                results = [str(exc)] * len(self.settings.seeds)
+            except TaskFailed as exc:  # not SUMO (that is a result): a bug or bad files, as inline it would raise
+                raise RuntimeError(f"the validation at {pending.decisions} decisions failed: {exc}") from None
+            self._pending.popleft()  # only now: an interrupted wait leaves it for close() to remove
+            self._record(pending.decisions, pending.folder, results, pending.seconds + time.monotonic() - start)
+
+    def wait(self) -> None:
+        """Wait for the validations under way and write their rows (before a checkpoint, at the end)."""
+        self._collect(wait=True)
+
+    def close(self) -> None:
+        """Stop the validations under way (an interrupted training) and remove their snapshots."""
+        if self._pool is not None:
+            self._pool.terminate()
+        while self._pending:
+            shutil.rmtree(self._pending.popleft().folder, ignore_errors=True)
+
+    def _record(self, decisions: int, folder: Path, results: Sequence[Any], seconds: float) -> float:
+        """Log one validation's results (a delay, or why SUMO failed, per seed) and keep its snapshot if best."""
+        delays = []
+        for seed, result in zip(self.settings.seeds, results, strict=True):
+            if isinstance(result, str):  # one failed episode must not end a long training
+                message = f"validation episode on seed {seed} failed, scored NaN: {result}"
+                warnings.warn(message, SimulationWarning, stacklevel=2)
+            delays.append(float("nan") if isinstance(result, str) else float(result))
+        delay = self.last_delay = float(np.mean(delays))
+        best = bool(delay < self.best_delay)  # False for NaN
+        if best:
+            self.best_delay = delay
+            os.replace(folder / "model.zip", self.out_dir / BEST_MODEL)  # same folder: atomic
+        shutil.rmtree(folder, ignore_errors=True)
+        self._append(decisions, delay, delays, seconds, best)
         self.logger.record("validation/delay_mean", delay)
         self.logger.record("validation/best_delay_mean", self.best_delay)
         if self.announce is not None:
             kept = ": the best so far, saved as best_model.zip" if best else f" (best {self.best_delay:.2f})"
             self.announce(f"validation at {decisions} decisions: {delay:.2f} s/veh{kept}")
-        self._last, self._next = decisions, decisions + self.settings.every
         return delay
-
-    def _play(self, candidate: Path, seed: int) -> float:
-        kwargs = {**self.env_kwargs, "backend": "traci" if libsumo_in_use() else "libsumo"}
-        try:
-            result = runner.evaluate(str(candidate), self.network, seed=seed, env_kwargs=kwargs, emissions=False)
-            return float(result["delay_mean"])
-        except SimulationError as exc:  # one failed episode must not end a long training
-            warnings.warn(f"validation episode on seed {seed} failed, scored NaN: {exc}", SimulationWarning, stacklevel=2)
-            return float("nan")
 
     def _append(self, decisions: int, delay: float, delays: Sequence[float], seconds: float, best: bool) -> None:
         rows = read_rows(self.csv_path)

@@ -42,8 +42,9 @@ def register() -> None:
 
         def without_validation(self: Any, hyperparams: dict[str, Any]) -> Any:
             # Our `validation` key is sb3-maddpg train's model selection; rl-zoo3 selects with its own
-            # --eval-freq, and would pass the key to the model's constructor.
-            return preprocess(self, {k: v for k, v in hyperparams.items() if k != "validation"})
+            # --eval-freq, and would pass the key to the model's constructor. rl-zoo3 gives the
+            # constructor its own --device, so an entry's `device` would be passed twice.
+            return preprocess(self, {k: v for k, v in hyperparams.items() if k not in ("validation", "device")})
 
         manager._preprocess_hyperparams = without_validation
         manager._sb3_maddpg_patched = True

@@ -22,6 +22,7 @@ import pytest
 import sumo
 import torch as th
 
+from sb3_maddpg.common.threads import use_free_cores
 from sb3_maddpg.envs import JointTrafficEnv, TrafficSignalEnv, make_env, make_parallel_env
 from sb3_maddpg.envs import sumo as sumo_module
 
@@ -138,6 +139,13 @@ def run_episode(env: JointTrafficEnv, policy: Callable[[np.ndarray], Any], seed:
     return history
 
 
+@pytest.fixture(autouse=True, scope="session")
+def threads_from_free_cores() -> None:
+    """The in-process trainings use the cores the machine leaves free, as the package's commands do (the
+    suite on a busy machine runs at one-thread speed without OMP_NUM_THREADS)."""
+    use_free_cores()
+
+
 @pytest.fixture
 def no_sumo_left() -> Iterator[None]:
     """Fail a test that leaves a libsumo simulation or a SUMO subprocess running.
@@ -192,13 +200,28 @@ def tiny_env() -> Iterator[JointTrafficEnv]:
 
 @contextlib.contextmanager
 def torch_on_one_thread() -> Iterator[None]:
-    """Torch on one thread, as the training subprocesses (OMP_NUM_THREADS=1): the same float results."""
-    threads = th.get_num_threads()
+    """Torch on one thread, as the training subprocesses (OMP_NUM_THREADS=1, which train()'s thread choice keeps)."""
+    threads, given = th.get_num_threads(), os.environ.get("OMP_NUM_THREADS")
+    os.environ["OMP_NUM_THREADS"] = "1"
     th.set_num_threads(1)
     try:
         yield
     finally:
         th.set_num_threads(threads)
+        if given is None:
+            del os.environ["OMP_NUM_THREADS"]
+        else:
+            os.environ["OMP_NUM_THREADS"] = given
+
+
+def die_in_worker(*args: Any) -> None:
+    """A validation worker's task that kills its own process (importable by the worker: tests/ is on its path)."""
+    os.kill(os.getpid(), 9)
+
+
+def fail_in_worker(*args: Any) -> None:
+    """A validation worker's task that raises (a bug, not a SUMO failure)."""
+    raise ValueError("a bug in the worker (test)")
 
 
 @pytest.fixture

@@ -9,7 +9,8 @@ import pytest
 import torch as th
 
 from sb3_maddpg.common.envs import CueMatchingEnv
-from sb3_maddpg.maddpg import MADDPG
+from sb3_maddpg.common.torch_layers import StackedLinear
+from sb3_maddpg.maddpg import MADDPG, critic_inputs
 
 _spec = importlib.util.spec_from_file_location("update_cost", Path(__file__).parents[1] / "benchmarks" / "update_cost.py")
 update_cost = importlib.util.module_from_spec(_spec)
@@ -78,3 +79,44 @@ def test_batched_update_equals_per_agent_loop_for_every_critic(critic):
 def test_batched_update_equals_per_agent_loop_for_every_actor_objective(gradient, other_actions, own_action_head):
     actor_update = dict(gradient=gradient, other_actions=other_actions)
     _assert_batched_update_equals_loop(HETEROGENEOUS, dict(own_action_head=own_action_head), actor_update)
+
+
+# Critics that read part of the joint input: neighbours (separate and slot), mean-field, and joint under an own-action head
+PARTIAL_READERS = [c for c in CRITICS if c["critic_input"] != "joint" or (c["own_action_head"] and not c["share_critic"])]
+
+
+@pytest.mark.parametrize(
+    "critic",
+    PARTIAL_READERS,
+    ids=["-".join(f"{k}={v}" for k, v in critic.items() if v not in (False, "joint")) for critic in PARTIAL_READERS],
+)
+def test_update_that_multiplies_only_what_a_critic_reads_equals_the_loop(critic, monkeypatch):
+    # Grid-sized layouts take this path by themselves (a light reads its own and 2-4 neighbours of 16);
+    # the chain's critics read more than half of its joint input, so the threshold is raised here.
+    monkeypatch.setattr(critic_inputs, "SPARSE_READS", 1.0)
+    model = MADDPG(CueMatchingEnv(**CHAIN), policy_kwargs=critic)
+    assert model.critic.inputs.read_index is not None
+    _assert_batched_update_equals_loop(CHAIN, critic)
+
+
+def test_grid_neighbourhood_critics_multiply_only_what_they_read():
+    grid = [(j for j in (i - 4, i + 4, i - 1 if i % 4 else -1, i + 1 if i % 4 != 3 else -1) if 0 <= j < 16) for i in range(16)]
+    env = CueMatchingEnv(n_agents=16, neighbours=tuple(tuple(near) for near in grid))
+    inputs = MADDPG(env, policy_kwargs=dict(critic_input="neighbours", own_action_head=True)).critic.inputs
+    assert inputs.read_index is not None and inputs.read_index.shape[1] < critic_inputs.SPARSE_READS * inputs.joint_features
+    joint = MADDPG(env).critic.inputs
+    assert joint.read_index is None  # the paper's critic reads everything: the dense product
+
+
+def test_a_layer_shared_by_every_row_equals_its_copies():
+    """One network for every agent (``share_actor``) multiplies all rows at once: the values and gradients
+    of a layer with its weights copied per row."""
+    layer = StackedLinear(1, 5, 3)
+    x, index = th.randn(4, 8, 5), th.zeros(4, dtype=th.long)
+    out = layer(x, index)
+    copies = th.matmul(x, layer.weight[index]) + layer.bias[index]
+    assert th.allclose(out, copies, atol=1e-6)
+    grads = th.autograd.grad(out.pow(2).sum(), [layer.weight, layer.bias])
+    reference = th.autograd.grad(copies.pow(2).sum(), [layer.weight, layer.bias])
+    for got, expected in zip(grads, reference, strict=True):
+        assert th.allclose(got, expected, atol=1e-5)

@@ -130,7 +130,7 @@ def _interrupted_run(tmp_path: Path) -> Path:
     """A MADDPG run on tiny killed (SIGKILL) after its first checkpoint."""
     out = tmp_path / "run"
     conf = _write(tmp_path / "f.yml", FAST)
-    cmd = [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "600", "--checkpoint-every", "60"]
+    cmd = [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "300", "--checkpoint-every", "60"]
     proc = subprocess.Popen(
         [*cmd, "--out", str(out), "--no-progress"], env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
     )
@@ -175,21 +175,51 @@ def test_a_damaged_compare_folder_is_a_one_line_error(tmp_path: Path, capsys) ->
     assert "compare.json is not the settings of a comparison" in cli_error(capsys)
 
 
+def _descendants(pid: int) -> set[int]:
+    """Process ids of every descendant of ``pid``, read from /proc."""
+    children: dict[int, list[int]] = {}
+    for proc in Path("/proc").iterdir():
+        try:
+            stat = (proc / "stat").read_text() if proc.name.isdigit() else ""
+        except OSError:
+            continue
+        if stat:
+            children.setdefault(int(stat[stat.rindex(")") + 2 :].split()[1]), []).append(int(proc.name))
+    found, todo = set(), [pid]
+    while todo:
+        for child in children.get(todo.pop(), []):
+            found.add(child)
+            todo.append(child)
+    return found
+
+
+@pytest.mark.parametrize("inline", [True, False], ids=["inline", "background"])
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
-def test_a_training_killed_during_a_validation_leaves_no_sumo_and_resumes_clean(tmp_path: Path, capsys, sig: int) -> None:
+def test_a_training_killed_during_a_validation_leaves_no_sumo_and_resumes_clean(
+    tmp_path: Path, capsys, sig: int, inline: bool
+) -> None:
     out = tmp_path / "run"
     conf = _write(tmp_path / "v.yml", {**FAST, "validation": {"seeds": [1000], "start": 0, "every": 30}})
-    cmd = [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "600", "--checkpoint-every", "60"]
+    cmd = [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "300", "--checkpoint-every", "60"]
+    cmd += ["--inline-validation"] if inline else []
     proc = subprocess.Popen(
         [*cmd, "--out", str(out), "--no-progress"], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT
     )
+
+    def validating() -> set[int]:
+        # Inline, a validation runs its episode in a traci SUMO (libsumo holds the training's); in the
+        # background, in a worker forked by the fork server (a grandchild, its libsumo in it).
+        if inline:
+            return sumo_children(proc.pid)
+        children = _descendants(proc.pid)
+        return {pid for pid in children if any(pid in _descendants(c) for c in children)}
+
     try:
         deadline = time.monotonic() + 120
-        # A validation runs its episode in a traci SUMO (libsumo holds the training's): kill the trainer then.
-        while not (list(out.glob("checkpoint/step-*/manifest.json")) and sumo_children(proc.pid)):
+        while not (list(out.glob("checkpoint/step-*/manifest.json")) and validating()):
             assert proc.poll() is None and time.monotonic() < deadline, "the training ended before a validation"
             time.sleep(0.01)
-        orphans = sumo_children(proc.pid)
+        orphans = validating() | _descendants(proc.pid)
         os.kill(proc.pid, sig)
         proc.wait(timeout=60)
         for _ in range(200):  # the kernel kills SUMO with its parent (PR_SET_PDEATHSIG); init reaps it
@@ -197,7 +227,7 @@ def test_a_training_killed_during_a_validation_leaves_no_sumo_and_resumes_clean(
             if not alive:
                 break
             time.sleep(0.05)
-        assert not alive, f"SUMO {alive} outlived the killed training"
+        assert not alive, f"SUMO or a validation worker {alive} outlived the killed training"
     finally:
         if proc.poll() is None:
             proc.kill()

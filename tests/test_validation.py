@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import functools
 import json
 import shutil
 from pathlib import Path
@@ -15,6 +16,8 @@ from conftest import Interrupted, torch_on_one_thread
 from sb3_maddpg import checkpoint
 from sb3_maddpg import compare as cmp
 from sb3_maddpg import config as cfg
+from sb3_maddpg.common.processes import LocalPool
+from sb3_maddpg.envs.errors import SimulationWarning
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.maddpg import MADDPG
 from sb3_maddpg.training import train
@@ -49,17 +52,48 @@ def weights(path: Path) -> dict[str, th.Tensor]:
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
-    """The same MADDPG run on tiny with validation and without."""
+    """The same MADDPG run on tiny with validation (in the training process) and without."""
     tmp = tmp_path_factory.mktemp("validation")
     with torch_on_one_thread():
         validated = config_file(tmp, "validated", validation=VALIDATION)
         announced: list[str] = []
         kwargs = {"config_file": validated, "timesteps": TOTAL, "seed": 3, "progress_bar": False, "announce": announced.append}
-        train("maddpg", "tiny", tmp / "validated", **kwargs)
+        train("maddpg", "tiny", tmp / "validated", inline_validation=True, **kwargs)
         (tmp / "announced.txt").write_text("\n".join(announced))
         plain = config_file(tmp, "plain")
         train("maddpg", "tiny", tmp / "plain", config_file=plain, timesteps=TOTAL, seed=3, progress_bar=False)
     return tmp / "validated", tmp / "plain"
+
+
+def test_validation_in_the_background_scores_as_in_the_training_process(tmp_path: Path, runs: tuple[Path, Path]) -> None:
+    """Played in a process of its own while the training goes on, every validation scores exactly what the
+    in-process one did, keeps the same best_model.zip and changes nothing in the training."""
+    validated, _ = runs
+    announced: list[str] = []
+    conf = config_file(tmp_path, "validated", validation=VALIDATION)
+    with torch_on_one_thread():
+        train(
+            "maddpg",
+            "tiny",
+            tmp_path / "background",
+            config_file=conf,
+            timesteps=TOTAL,
+            seed=3,
+            progress_bar=False,
+            announce=announced.append,
+        )
+    background = tmp_path / "background"
+
+    def scores(run: Path) -> list[dict[str, str]]:
+        return [{k: v for k, v in row.items() if k != "seconds"} for row in rows(run / "validation.csv")]
+
+    assert scores(background) == scores(validated) and len(scores(background)) == 5
+    assert all(float(row["seconds"]) >= 0 for row in rows(background / "validation.csv"))
+    assert without_time(rows(background / "learning_curve.csv")) == without_time(rows(validated / "learning_curve.csv"))
+    for name, value in weights(background / "best_model.zip").items():
+        assert th.equal(value, weights(validated / "best_model.zip")[name]), name
+    assert len([line for line in announced if line.startswith("validation at ")]) == 5
+    assert not list(background.glob(".validation-*"))  # every snapshot removed
 
 
 def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, Path]) -> None:
@@ -201,9 +235,44 @@ def test_failed_validation_episode_scores_nan_and_training_goes_on(
     monkeypatch.setattr(runner, "evaluate", fail_once)
     conf = config_file(tmp_path, "validated", validation={"seeds": [100], "start": 2 * EPISODE, "every": 2 * EPISODE})
     with pytest.warns(SimulationWarning, match="validation episode on seed 100 failed, scored NaN: SUMO died"):
-        train("maddpg", "tiny", out, config_file=conf, timesteps=5 * EPISODE, progress_bar=False)
+        # in this process, where the patched evaluate fails
+        train("maddpg", "tiny", out, config_file=conf, timesteps=5 * EPISODE, progress_bar=False, inline_validation=True)
     table = rows(out / "validation.csv")
     # 60 and 120 at episode ends, and the final policy at 150 when the training ends.
     assert [int(r["timesteps"]) for r in table] == [60, 120, 150]
     assert table[0]["delay_mean"] == "nan" and table[0]["best"] == "0" and table[1]["best"] == "1"
     assert not list(out.glob(".validation-*")) and (out / "best_model.zip").is_file()
+
+
+def test_a_training_in_a_worker_process_validates_in_one_of_its_own(tmp_path: Path) -> None:
+    """A comparison's training (`compare --jobs N`) runs in a worker process and starts its validation's."""
+    conf = config_file(tmp_path, "validated", validation={"seeds": [100], "start": EPISODE, "every": EPISODE})
+    job = functools.partial(train, config_file=str(conf), timesteps=2 * EPISODE, progress_bar=False)
+    pool = LocalPool(1)
+    try:
+        model = pool.apply_async(job, ("maddpg", "tiny", str(tmp_path / "run"))).get(timeout=300)
+    finally:
+        pool.terminate()
+    assert Path(model).is_file()
+    assert [int(r["timesteps"]) for r in rows(tmp_path / "run" / "validation.csv")] == [EPISODE, 2 * EPISODE]
+
+
+def test_a_killed_validation_worker_scores_nan_and_a_failing_one_stops_the_training(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A worker killed (kill -9, out of memory) is a NaN row with a warning, as a SUMO failure; a worker whose
+    task raises is a bug, which ends the training as it would inline, leaving no snapshot behind."""
+    import conftest
+
+    from sb3_maddpg import validation
+
+    conf = config_file(tmp_path, "validated", validation={"seeds": [100], "start": EPISODE, "every": EPISODE})
+    monkeypatch.setattr(validation, "_play_in_worker", conftest.die_in_worker)
+    with pytest.warns(SimulationWarning, match="validation episode on seed 100 failed, scored NaN: its worker process"):
+        train("maddpg", "tiny", tmp_path / "killed", config_file=conf, timesteps=2 * EPISODE, progress_bar=False)
+    assert [r["delay_mean"] for r in rows(tmp_path / "killed" / "validation.csv")] == ["nan", "nan"]
+    assert (tmp_path / "killed" / "model.zip").is_file() and not list((tmp_path / "killed").glob(".validation-*"))
+    monkeypatch.setattr(validation, "_play_in_worker", conftest.fail_in_worker)
+    with pytest.raises(RuntimeError, match=f"the validation at {EPISODE} decisions failed: ValueError: a bug in the worker"):
+        train("maddpg", "tiny", tmp_path / "failed", config_file=conf, timesteps=3 * EPISODE, progress_bar=False)
+    assert not list((tmp_path / "failed").glob(".validation-*"))

@@ -82,3 +82,36 @@ def count(minimum: int, maximum: float = math.inf) -> Callable[[Any], str | None
         return None if ok else f"a whole number >= {minimum}{bound}{float_hint(value)}"
 
     return check
+
+
+def device_problem(value: Any) -> str | None:
+    """What is wrong with a torch device name on this machine (None: nothing): ``auto`` (CUDA when there
+    is one, as SB3), ``cpu``, or a CUDA device that this machine has. An explicit CUDA device on a machine
+    without one is refused instead of falling back to the CPU as SB3 does: a run that asked for a GPU
+    should not take a CPU's hours without saying so.
+
+    :param value: the device's name
+    """
+    import torch as th
+
+    if value == "auto":
+        return None
+    try:
+        device = th.device(value)
+    except (RuntimeError, TypeError, ValueError):
+        return "auto, cpu, cuda or cuda:N"
+    if device.type == "cuda":
+        if not th.cuda.is_available():
+            return f"cpu or auto: this machine has no CUDA (torch {th.__version__})"
+        if device.index is not None and device.index >= th.cuda.device_count():
+            return f"one this machine has: cuda:0 to cuda:{th.cuda.device_count() - 1}"
+    elif device.type != "cpu" and not _has_backend(device.type):
+        return f"cpu or auto: this machine has no {device.type}"
+    return None
+
+
+def _has_backend(kind: str) -> bool:
+    import torch as th
+
+    backend = getattr(th.backends, kind, None)
+    return bool(backend is not None and getattr(backend, "is_available", lambda: False)())

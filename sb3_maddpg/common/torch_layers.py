@@ -46,6 +46,8 @@ class StackedLinear(nn.Module):
         """
         if index is None:
             return th.matmul(x, self.weight) + self.bias
+        if self.weight.shape[0] == 1:  # one network for every row: one matmul, without copying its weights per row
+            return th.matmul(x, self.weight[0]) + self.bias[0]
         return th.matmul(x, self.weight[index]) + self.bias[index]
 
 

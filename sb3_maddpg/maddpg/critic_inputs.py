@@ -27,6 +27,10 @@ from torch import nn
 from sb3_maddpg.common.agent_layout import AgentLayout
 from sb3_maddpg.common.torch_layers import StackedLinear
 
+# A critic that reads at most this share of the joint input multiplies only what it reads (a gather and a
+# batched matmul) instead of the whole input under a mask: the gather costs more than the skipped products above it.
+SPARSE_READS = 0.5
+
 
 class CriticInput(nn.Module):
     """Base of the input kinds: the joint input's geometry, and one network per agent or one shared by all.
@@ -82,10 +86,40 @@ class CriticInput(nn.Module):
     def pre_activation(self, x: th.Tensor, layer: StackedLinear) -> th.Tensor:
         """``W_i [x, a] + b_i`` of every agent's critic, ``[n_agents, batch, H]`` (without a shared critic's agent id).
 
+        A critic that reads a small part of the joint input (:meth:`index_reads`) multiplies only
+        that part: a neighbourhood critic of grid4x4 reads about a fifth of it.
+
         :param x: the joint inputs ``[batch, D]``
         :param layer: the critic's first layer
         """
-        return th.einsum("bd,ndh->nbh", x, self.weight(layer)) + layer.bias
+        if self.read_index is None:
+            return th.einsum("bd,ndh->nbh", x, self.weight(layer)) + layer.bias
+        return th.bmm(x.T[self.read_index].transpose(1, 2), self.read_weight(layer)) + layer.bias
+
+    def index_reads(self, reads: th.Tensor | None) -> None:
+        """Keep the indices of the joint inputs each critic reads when they are few (at most
+        :data:`SPARSE_READS` of them), for :meth:`pre_activation`: ``read_index`` ``[n_agents, K]``,
+        padded with input 0 where ``read_valid`` ``[n_agents, K, 1]`` is 0.
+
+        :param reads: which joint inputs each agent's critic reads ``[n_agents, D]`` (None: all of them)
+        """
+        index = valid = None
+        if reads is not None and int(reads.sum(1).max()) <= SPARSE_READS * self.joint_features:
+            width = int(reads.sum(1).max())
+            index = th.zeros(self.n_agents, width, dtype=th.long)
+            valid = th.zeros(self.n_agents, width, 1)
+            for i, columns in enumerate(reads):
+                read = columns.nonzero().squeeze(1)
+                index[i, : len(read)], valid[i, : len(read)] = read, 1.0
+        self.register_buffer("read_index", index, persistent=False)
+        self.register_buffer("read_valid", valid, persistent=False)
+
+    def read_weight(self, layer: StackedLinear) -> th.Tensor:
+        """Each agent's first-layer weights on the inputs it reads ``[n_agents, K, H]`` (0 at the padding).
+
+        :param layer: the critic's first layer
+        """
+        raise NotImplementedError
 
     def init_weights(self, layer: StackedLinear) -> None:
         """Adjust the freshly initialised first layer (nothing to do unless a kind says so).
@@ -116,6 +150,7 @@ class JointInput(CriticInput):
             self.fan_in = mask.sum(1).tolist()
         # [n_agents, D, 1] or None (reads everything)
         self.register_buffer("mask", None if mask is None else mask.unsqueeze(-1).float(), persistent=False)
+        self.index_reads(mask)
 
     def reads(self, layout: AgentLayout) -> th.Tensor | None:
         """Which joint inputs each agent's critic reads, ``[n_agents, D]`` (bool); None: all of them.
@@ -126,6 +161,9 @@ class JointInput(CriticInput):
 
     def weight(self, layer: StackedLinear) -> th.Tensor:
         return layer.weight if self.mask is None else layer.weight * self.mask
+
+    def read_weight(self, layer: StackedLinear) -> th.Tensor:
+        return layer.weight[self.net_of_agent.unsqueeze(1), self.read_index] * self.read_valid
 
     def own_action_rows(self, layer: StackedLinear) -> th.Tensor:
         rows = layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_index]
@@ -180,6 +218,11 @@ class BlockInput(CriticInput):
         rows, scale = self._block_rows(layout, blocks)
         self.register_buffer("row_index", rows, persistent=False)  # [n_agents, D]
         self.register_buffer("row_scale", scale, persistent=False)  # [n_agents, D, 1]
+        self.index_reads(scale.squeeze(-1) != 0)
+        if self.read_index is not None:  # the rows and factors of the inputs read
+            self.register_buffer("read_rows", rows.gather(1, self.read_index), persistent=False)
+            read_scale = scale.gather(1, self.read_index.unsqueeze(-1)) * self.read_valid
+            self.register_buffer("read_scale", read_scale, persistent=False)
         n_blocks = 1 + max((b for agent in blocks for _, b, _ in agent), default=1)
         self.in_features = n_blocks * (self.max_obs + self.max_actions)
         self.fan_in = [self.in_features + (self.n_agents if shared else 0)] * self.n_nets
@@ -212,6 +255,9 @@ class BlockInput(CriticInput):
 
     def weight(self, layer: StackedLinear) -> th.Tensor:
         return layer.weight[self.net_of_agent.unsqueeze(1), self.row_index] * self.row_scale
+
+    def read_weight(self, layer: StackedLinear) -> th.Tensor:
+        return layer.weight[self.net_of_agent.unsqueeze(1), self.read_rows] * self.read_scale
 
     def own_action_rows(self, layer: StackedLinear) -> th.Tensor:
         start = self.max_obs  # block 0's action

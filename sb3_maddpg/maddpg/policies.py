@@ -128,6 +128,13 @@ class MultiAgentActor(nn.Module):
         return logits.masked_fill(~self.action_mask.unsqueeze(1), float("-inf"))
 
 
+# Optimizers whose fused kernel (one pass over a parameter for the whole step) MADDPG uses unless its
+# optimizer_kwargs choose: on the stacked critics of 16 agents a fused Adam step takes a third of the time.
+# Torch has CPU kernels for them from 2.4 on.
+FUSED_OPTIMIZERS = (th.optim.Adam, th.optim.AdamW)
+FUSED_ON_CPU = tuple(int(part) for part in th.__version__.split("+")[0].split(".")[:2]) >= (2, 4)
+
+
 class MADDPGPolicy(BasePolicy):
     """Policy of :class:`~sb3_maddpg.maddpg.MADDPG`: actors, centralized critics and their targets.
 
@@ -210,8 +217,11 @@ class MADDPGPolicy(BasePolicy):
         self.critic = self.make_critic()
         self.critic_target = self.make_critic()
         self.critic_target.load_state_dict(self.critic.state_dict())
-        self.actor.optimizer = self.optimizer_class(self.actor.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs)  # type: ignore[call-arg]
-        self.critic.optimizer = self.optimizer_class(self.critic.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs)  # type: ignore[call-arg]
+        kwargs = dict(self.optimizer_kwargs)
+        if FUSED_ON_CPU and self.optimizer_class in FUSED_OPTIMIZERS and not {"fused", "foreach"} & kwargs.keys():
+            kwargs["fused"] = True
+        self.actor.optimizer = self.optimizer_class(self.actor.parameters(), lr=lr_schedule(1), **kwargs)  # type: ignore[call-arg]
+        self.critic.optimizer = self.optimizer_class(self.critic.parameters(), lr=lr_schedule(1), **kwargs)  # type: ignore[call-arg]
         # Target networks are never trained: batch normalisation always uses the running statistics
         self.actor_target.train(False)
         self.critic_target.train(False)

@@ -1,0 +1,143 @@
+"""What a comparison over the RESCO networks costs per task, and how long a cluster takes for all of it.
+
+A comparison's tasks are trainings (one per network, learner and seed) and evaluations (one per
+network, controller and seed). This script measures, on this machine, one thread per process:
+
+- each network's episode under fixed-time control (``evaluate``: one evaluation task), and
+- each learner's gradient step on that network (its config's entry for it, its batch, a replay
+  buffer filled by playing the network),
+
+and costs a training of E episodes as E x (the episode + 360 decisions x the gradient step), the
+update-to-data ratio of every shipped config (one step per decision). It then schedules every task
+on a cluster of ``--nodes`` x ``--cores`` single-thread workers, longest first (as ``compare`` queues
+them), and prints the per-task costs, the CPU hours and the wall time. Where a serial comparison's
+folder is given (``--check DIR``, from ``benchmarks/compare_scaling.py --out``), its measured
+training times are printed beside the estimates.
+
+    python benchmarks/cluster_plan.py --episodes 100 --seeds 10 --nodes 100 --cores 16
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import heapq
+import tempfile
+import time
+from pathlib import Path
+
+import torch as th
+
+from sb3_maddpg.algos import algo_spec, default_config_file
+from sb3_maddpg.config import ConfigError
+from sb3_maddpg.envs.network import Network
+from sb3_maddpg.evaluation.runner import evaluate
+from sb3_maddpg.model_builder import build_model, run_hyperparams
+from sb3_maddpg.training_env import make_training_venv
+from sb3_maddpg.validation import validation_seconds
+
+RESCO = ("cologne1", "cologne3", "cologne8", "ingolstadt1", "ingolstadt7", "ingolstadt21", "grid4x4", "arterial4x4")
+DECISIONS = 360  # an episode of every RESCO network: 3600 s at 10 s decisions
+RULES = ("fixed", "max-pressure")
+
+
+def episode_seconds(scenario: str) -> float:
+    """Wall time of one fixed-time episode (an evaluation task)."""
+    start = time.perf_counter()
+    evaluate("fixed", scenario, seed=0, emissions=False)
+    return time.perf_counter() - start
+
+
+def update_seconds(algo: str, scenario: str, fill: int = 200, steps: int = 20) -> float | None:
+    """One gradient step of ``algo`` on ``scenario`` with its config's entry, on a buffer of ``fill``
+    decisions of play; None where the learner cannot train there (DQN's joint action space)."""
+    spec = algo_spec(algo)
+    algo_class = spec.load_class()
+    hyperparams, where = run_hyperparams(default_config_file(algo), None, scenario, algo_class, None)
+    hyperparams.pop("validation", None)
+    try:
+        venv = make_training_venv(algo, Network.of(scenario), hyperparams["env_kwargs"], 1, 0)
+    except (ConfigError, ValueError):
+        return None
+    try:
+        per_decision = venv.num_envs
+        hyperparams["learning_starts"] = fill * per_decision
+        with tempfile.TemporaryDirectory() as tmp:
+            model = build_model(algo_class, hyperparams, venv, 0, 0, Path(tmp), where)
+            model.learn(fill * per_decision)
+            batch = model.batch_size
+            model.train(gradient_steps=2, batch_size=batch)
+            start = time.perf_counter()
+            model.train(gradient_steps=steps, batch_size=batch)
+            return (time.perf_counter() - start) / steps
+    finally:
+        venv.close()
+
+
+def makespan(costs: list[float], workers: int) -> float:
+    """Wall time of the tasks on ``workers`` workers, longest first, each to the first free worker."""
+    free = [0.0] * min(workers, max(len(costs), 1))
+    for cost in sorted(costs, reverse=True):
+        heapq.heappush(free, heapq.heappop(free) + cost)
+    return max(free)
+
+
+def measured_trainings(folder: Path) -> dict[str, float]:
+    """Mean training seconds per episode of each learner in a serial comparison's folder, validation apart."""
+    seconds: dict[str, list[float]] = {}
+    for curve in (folder / "models").glob("*/seed*/learning_curve.csv"):
+        with curve.open(newline="") as file:
+            rows = list(csv.DictReader(file))
+        training = float(rows[-1]["time_s"]) - validation_seconds(curve.parent)
+        seconds.setdefault(curve.parent.parent.name, []).append(training / len(rows))
+    return {algo: sum(s) / len(s) for algo, s in seconds.items()}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--networks", default=",".join(RESCO), help="catalogue scenarios (default: RESCO's 8)")
+    parser.add_argument("--algos", default="maddpg,idqn,ddpg,dqn", help="learners (default: every registered one)")
+    parser.add_argument("--episodes", type=int, default=100, help="each training's episodes (default 100, RESCO's)")
+    parser.add_argument("--seeds", type=int, default=10, help="seeds per learner and controller (default 10)")
+    parser.add_argument("--nodes", type=int, default=100, help="cluster nodes (default 100)")
+    parser.add_argument("--cores", type=int, default=16, help="cores per node, one task each (default 16)")
+    parser.add_argument("--check", type=Path, help="a serial comparison's folder: its measured trainings beside the estimate")
+    args = parser.parse_args()
+    th.set_num_threads(1)  # as every worker of a cluster comparison
+    networks = [n for n in args.networks.split(",") if n]
+    algos = [a for a in args.algos.split(",") if a]
+
+    print(f"{'network':<13} {'episode s':>9}  " + "  ".join(f"{a + ' ms':>10}" for a in algos) + "   training s/episode")
+    trainings, evaluations, per_episode = [], [], {}
+    for network in networks:
+        episode = episode_seconds(network)
+        updates = {a: update_seconds(a, network) for a in algos}
+        costs = {a: episode + DECISIONS * u for a, u in updates.items() if u is not None}
+        per_episode[network] = costs
+        cells = "  ".join(f"{u * 1000:>10.1f}" if u is not None else f"{'-':>10}" for u in updates.values())
+        print(f"{network:<13} {episode:>9.2f}  {cells}   " + ", ".join(f"{a} {c:.1f}" for a, c in costs.items()), flush=True)
+        trainings += [c * args.episodes for c in costs.values() for _ in range(args.seeds)]
+        evaluations += [episode] * (len(costs) + len(RULES)) * args.seeds
+
+    if args.check:
+        measured = measured_trainings(args.check)
+        estimate = per_episode.get("cologne8", {})
+        print("\ncologne8, measured in " + str(args.check) + " against the estimate (s per training episode):")
+        for algo, seconds in sorted(measured.items()):
+            print(f"  {algo}: measured {seconds:.2f}, estimated {estimate.get(algo, float('nan')):.2f}")
+
+    workers = args.nodes * args.cores
+    tasks = trainings + evaluations
+    cpu = sum(tasks)
+    print(
+        f"\n{len(networks)} networks x {len(algos)} learners x {args.seeds} seeds, {args.episodes} episodes each "
+        f"({len(trainings)} trainings where the learner trains, {len(evaluations)} evaluations):"
+    )
+    print(f"  CPU time: {cpu / 3600:.1f} core-hours; the longest task: {max(tasks) / 60:.1f} min")
+    span = makespan(tasks, workers)
+    print(f"  on {args.nodes} nodes x {args.cores} cores ({workers} workers): {span / 60:.1f} min, longest first")
+    print(f"  on one {args.cores}-core node: {makespan(tasks, args.cores) / 3600:.1f} h")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,121 @@
+"""Wall time per episode of each learner's training with its shipped config, at the same budget, side by side.
+
+Each learner trains with its config's entry for the scenario (validation included where the entry
+has one) for the same number of network decisions, one after the other in one run, each in a fresh
+``sb3-maddpg train`` process with the package's own thread choice (no ``OMP_NUM_THREADS``). The
+script prints, per learner: the training's wall time per episode (validation apart), validation's
+seconds and share of the run (what it cost the training: saving snapshots and waiting), decisions per
+second, the whole run's wall time, and the ratio of MADDPG's whole run to IDQN's. MADDPG also trains
+once without its entry's validation, so that what validation adds to the run, all told (its process
+competes for the cores), is measured too. The issue's targets: at most 2.0 on cologne8 and grid4x4;
+validation at most 10% of a run; cologne8's 30 episodes in 3 minutes; grid4x4's 100 in 25.
+
+    python benchmarks/train_speed.py --scenario cologne8 --episodes 30
+    python benchmarks/train_speed.py --scenario grid4x4 --episodes 5 --algos idqn,maddpg
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+from sb3_maddpg.algos import default_config_file
+from sb3_maddpg.envs.scenarios import catalogue_settings
+from sb3_maddpg.validation import validation_seconds
+
+
+def episode_decisions(scenario: str) -> int:
+    """Network decisions in one episode of a catalogue scenario.
+
+    :param scenario: the catalogue scenario
+    """
+    settings = catalogue_settings(scenario)
+    return int((settings["end"] - settings["begin"]) // settings["delta_time"])
+
+
+def without_validation(algo: str, scenario: str, out: Path) -> Path:
+    """A copy of the learner's shipped config whose entry for ``scenario`` has no ``validation``.
+
+    :param algo: the learner
+    :param scenario: the catalogue scenario
+    :param out: where the copy goes
+    """
+    data = yaml.safe_load(default_config_file(algo).read_text())
+    for key in (scenario, f"sb3_maddpg/{scenario}-v0"):
+        if isinstance(data.get(key), dict):
+            data[key].pop("validation", None)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(yaml.safe_dump(data))
+    return out
+
+
+def timed_training(algo: str, scenario: str, decisions: int, out: Path, config: Path | None = None) -> dict[str, float]:
+    """Train ``algo`` into ``out`` in a fresh process; its wall time, validation seconds and episodes.
+
+    :param algo: the learner
+    :param scenario: the catalogue scenario
+    :param decisions: the budget in network decisions
+    :param out: a fresh folder
+    :param config: a hyperparameter file (default: the shipped one)
+    """
+    command = [sys.executable, "-m", "sb3_maddpg.cli", "train", "--algo", algo, "--scenario", scenario]
+    command += ["--timesteps", str(decisions), "--out", str(out), "--no-progress"]
+    command += ["-c", str(config)] if config is not None else []
+    env = {k: v for k, v in os.environ.items() if k != "OMP_NUM_THREADS"}  # the package chooses its threads
+    start = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True, env=env)
+    wall = time.perf_counter() - start
+    if done.returncode != 0:
+        sys.exit(f"{algo} failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
+    with (out / "learning_curve.csv").open() as file:
+        episodes = sum(1 for _ in csv.DictReader(file))
+    return {"wall": wall, "validation": validation_seconds(out), "episodes": episodes}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scenario", default="cologne8", help="catalogue scenario (default cologne8)")
+    parser.add_argument("--algos", default="idqn,maddpg", help="comma-separated learners (default idqn,maddpg)")
+    parser.add_argument("--episodes", type=int, default=30, help="every learner's budget in episodes (default 30)")
+    parser.add_argument("--out", help="where the runs go (default: a temporary folder, removed after)")
+    parser.add_argument("--no-plain", action="store_true", help="leave out MADDPG's run without validation")
+    args = parser.parse_args()
+    algos = [a.strip() for a in args.algos.split(",") if a.strip()]
+    decisions = args.episodes * episode_decisions(args.scenario)
+    with tempfile.TemporaryDirectory(prefix="train-speed-") as tmp:
+        root = Path(args.out) if args.out else Path(tmp)
+        root.mkdir(parents=True, exist_ok=True)
+        results = {}
+        for algo in algos:
+            results[algo] = timed_training(algo, args.scenario, decisions, root / algo)
+            print(f"{algo}: {results[algo]['wall']:.1f} s", file=sys.stderr, flush=True)
+        plain = None
+        if "maddpg" in algos and not args.no_plain:  # what validation adds, all told (its process competes for the cores)
+            config = without_validation("maddpg", args.scenario, root / "maddpg-plain.yml")
+            plain = timed_training("maddpg", args.scenario, decisions, root / "maddpg-plain", config)
+            print(f"maddpg without validation: {plain['wall']:.1f} s", file=sys.stderr, flush=True)
+    print(f"{args.scenario}: {args.episodes} episodes ({decisions} decisions) per learner, shipped configs, one after another")
+    print(f"{'learner':<8} {'train s/ep':>10} {'valid. s':>9} {'valid. %':>9} {'decisions/s':>12} {'run s':>8}")
+    for algo, r in results.items():
+        training = r["wall"] - r["validation"]
+        print(
+            f"{algo:<8} {training / max(r['episodes'], 1):>10.2f} {r['validation']:>9.1f} "
+            f"{100 * r['validation'] / r['wall']:>8.1f}% {decisions / training:>12.1f} {r['wall']:>8.1f}"
+        )
+    if plain is not None:
+        added = results["maddpg"]["wall"] / plain["wall"] - 1
+        print(f"maddpg without its validation: {plain['wall']:.1f} s: validation adds {100 * added:.1f}% to the run")
+    if "maddpg" in results and "idqn" in results:
+        print(f"MADDPG / IDQN wall time (validation included): {results['maddpg']['wall'] / results['idqn']['wall']:.2f}")
+
+
+if __name__ == "__main__":
+    main()

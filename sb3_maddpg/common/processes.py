@@ -1,0 +1,198 @@
+"""Tasks that each run in a fresh process of their own: :class:`LocalPool`, ``apply_async(func, args)``
+and results with ``ready()`` and ``get()``.
+
+libsumo runs one simulation per process, so a task that plays SUMO beside another simulation of this
+process (a comparison's trainings, a training's validation episodes) gets a fresh process. A task whose
+process dies (``kill -9``, out of memory) is a result that raises, for that task only
+(:class:`WorkerDied`); a worker whose parent is gone, however it ended, kills itself (and its libsumo
+simulation with it).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import pickle
+import signal
+import sys
+import threading
+from collections.abc import Callable
+from multiprocessing.connection import Connection
+from typing import Any
+
+_STOP_WAIT_S = 10.0  # how long a stopped worker may take to clean up (train() removes its temporary files)
+
+
+class WorkerDied(RuntimeError):
+    """A task's worker process ended without a result (killed, or out of memory)."""
+
+
+class TaskFailed(RuntimeError):
+    """A task raised in its worker; the message is the worker's exception, in one line."""
+
+
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+def _die_with(watch: Connection) -> None:
+    """A worker's watchdog thread: kill the worker (its libsumo simulation with it) once the process that
+    started it (a comparison, a training) is gone, however it ended (kill -9 included); ``watch`` reads EOF then."""
+    try:
+        watch.recv()
+    except (EOFError, OSError):
+        pass
+    os.kill(os.getpid(), signal.SIGKILL)
+
+
+def _worker_main(conn: Connection, watch: Connection, func: Callable[..., Any], args: tuple[Any, ...]) -> None:
+    """A worker process: run ``func(*args)`` and send back ``("ok", value)`` or ``("error", one line)``."""
+    # Not PR_SET_PDEATHSIG: the parent is the fork server, which outlives the comparison while workers run.
+    threading.Thread(target=_die_with, args=(watch,), daemon=True).start()
+    signal.signal(signal.SIGTERM, _interrupt)  # a stop cleans up as Ctrl-C does: train() removes what it half-wrote
+    try:
+        reply: tuple[str, Any] = ("ok", func(*args))
+    except BaseException as exc:  # Ctrl-C included: the parent hears of every end
+        reply = ("error", f"{type(exc).__name__}: {' '.join(str(exc).split())}"[:1000])
+    try:
+        conn.send(reply)
+    except (TypeError, AttributeError, pickle.PicklingError) as exc:  # a value that does not pickle
+        conn.send(("error", f"its result could not be sent back ({exc})"))
+    except OSError:  # the parent is gone
+        pass
+    finally:
+        conn.close()
+
+
+class LocalResult:
+    """A task of a :class:`LocalPool`: started when a process is free, ``ready()`` once it has ended.
+
+    :param pool: its pool
+    :param func: what to run (a module-level function: the worker imports it)
+    :param args: its arguments (picklable)
+    """
+
+    def __init__(self, pool: LocalPool, func: Callable[..., Any], args: tuple[Any, ...]) -> None:
+        self._pool, self._func, self._args = pool, func, args
+        self._process: Any = None
+        self._conn: Connection | None = None
+        self._alive: Connection | None = None
+        self._reply: tuple[str, Any] | None = None
+
+    def _start(self) -> None:
+        receive, send = self._pool.context.Pipe(duplex=False)
+        watch, self._alive = self._pool.context.Pipe(duplex=False)  # held here: EOF in the child once this process ends
+        target_args = (send, watch, self._func, self._args)
+        # Not daemonic: a worker may start workers of its own (a comparison's training validates in one); it
+        # dies with this process through its watchdog, and terminate() stops it.
+        self._process = self._pool.context.Process(target=_worker_main, args=target_args, daemon=False)
+        self._process.start()
+        send.close()  # the child's ends: EOF here once the child is gone
+        watch.close()
+        self._conn = receive
+
+    @property
+    def started(self) -> bool:
+        """Whether its process has started."""
+        return self._process is not None
+
+    @property
+    def pid(self) -> int | None:
+        """Its worker's process id, once started."""
+        return self._process.pid if self._process is not None else None
+
+    def _collect(self) -> bool:
+        if self._reply is not None:
+            return True
+        if self._conn is None or not (self._conn.poll() or not self._process.is_alive()):
+            return False
+        try:
+            self._reply = self._conn.recv()
+        except (EOFError, OSError):  # no reply: the process died
+            self._process.join()
+            code = self._process.exitcode
+            how = f"signal {-code}" if code is not None and code < 0 else f"exit status {code}"
+            self._reply = ("died", f"its worker process {self._process.pid} died ({how}) without a result")
+        self._conn.close()
+        self._alive.close()
+        self._process.join()
+        self._pool._finished(self)
+        return True
+
+    def ready(self) -> bool:
+        """Whether the task has ended (starting waiting tasks of the pool as processes free up)."""
+        self._pool._pump()
+        return self._collect()
+
+    def get(self, timeout: float | None = None) -> Any:
+        """The task's value; raises :class:`TaskFailed` or :class:`WorkerDied`, or TimeoutError if not ready.
+
+        :param timeout: seconds to wait (None: until it ends)
+        """
+        if not self.ready():
+            if self._conn is not None:
+                self._conn.poll(timeout)
+            if not self.ready():
+                raise TimeoutError
+        status, value = self._reply
+        if status == "ok":
+            return value
+        raise (TaskFailed if status == "error" else WorkerDied)(value)
+
+    def stop(self) -> None:
+        """End its process: SIGTERM (a cleanup as after Ctrl-C), then SIGKILL if it lingers."""
+        if self._process is not None and self._process.is_alive():
+            self._process.terminate()
+            self._process.join(_STOP_WAIT_S)
+            if self._process.is_alive():
+                self._process.kill()
+                self._process.join()
+
+
+class LocalPool:
+    """At most ``processes`` tasks at a time, each in a fresh process (as ``multiprocessing.Pool`` with
+    ``maxtasksperchild=1``, but a killed worker fails its own task instead of hanging the pool).
+
+    Processes start by ``forkserver`` (a server that imported the package once forks each worker: quick,
+    and no state of this process is copied) on Linux, ``spawn`` elsewhere.
+
+    :param processes: how many tasks run at once
+    :param preload: modules the fork server imports once (Linux)
+    """
+
+    def __init__(self, processes: int, preload: tuple[str, ...] = ()) -> None:
+        method = "forkserver" if sys.platform.startswith("linux") else "spawn"
+        self.context = multiprocessing.get_context(method)
+        if method == "forkserver" and preload:
+            self.context.set_forkserver_preload(list(preload))
+        self.processes = processes
+        self._waiting: list[LocalResult] = []
+        self._running: list[LocalResult] = []
+
+    def apply_async(self, func: Callable[..., Any], args: tuple[Any, ...] = ()) -> LocalResult:
+        """Queue ``func(*args)``; it starts once fewer than ``processes`` tasks run.
+
+        :param func: a module-level function
+        :param args: its arguments
+        """
+        result = LocalResult(self, func, args)
+        self._waiting.append(result)
+        self._pump()
+        return result
+
+    def _pump(self) -> None:
+        while self._waiting and len(self._running) < self.processes:
+            result = self._waiting.pop(0)
+            result._start()
+            self._running.append(result)
+
+    def _finished(self, result: LocalResult) -> None:
+        if result in self._running:
+            self._running.remove(result)
+
+    def terminate(self) -> None:
+        """Stop every running task (each cleans up as after Ctrl-C) and drop the waiting ones."""
+        self._waiting.clear()
+        for result in list(self._running):
+            result.stop()
+        self._running.clear()

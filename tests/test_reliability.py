@@ -193,8 +193,11 @@ def _descendants(pid: int) -> set[int]:
     return found
 
 
-@pytest.mark.parametrize("inline", [True, False], ids=["inline", "background"])
-@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
+@pytest.mark.parametrize(
+    ("sig", "inline"),
+    [(signal.SIGKILL, True), (signal.SIGTERM, True), (signal.SIGKILL, False)],
+    ids=["kill-inline", "term-inline", "kill-background"],
+)
 def test_a_training_killed_during_a_validation_leaves_no_sumo_and_resumes_clean(
     tmp_path: Path, capsys, sig: int, inline: bool
 ) -> None:

@@ -106,7 +106,8 @@ def test_cli_train_writes_model_config_curve_and_logs_then_evaluates(tmp_path: P
     assert list(monitor["l"]) == [30, 30, 30] and set(monitor.columns) >= {"r", "l", "t", "teleports", "gridlock", "sim_error"}
     assert list(monitor["r"]) == pytest.approx([float(r["reward"]) for r in rows], rel=1e-5)
     printed = capsys.readouterr().out
-    assert "training maddpg (seed 0) on tiny with" in printed and f"90 decisions, into {out}" in printed
+    assert "training maddpg (seed 0) on tiny with" in printed and "90 decisions, torch on " in printed
+    assert f"thread{'s' if run['threads'] > 1 else ''}, into {out}" in printed and run["threads"] >= 1
     assert main(["evaluate", "--scenario", "tiny", "--controller", str(out / "model.zip")]) == 0
     assert "average delay" in capsys.readouterr().out
 

@@ -202,8 +202,8 @@ def test_a_training_killed_during_a_validation_leaves_no_sumo_and_resumes_clean(
     tmp_path: Path, capsys, sig: int, inline: bool
 ) -> None:
     out = tmp_path / "run"
-    conf = _write(tmp_path / "v.yml", {**FAST, "validation": {"seeds": [1000], "start": 0, "every": 30}})
-    cmd = [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "300", "--checkpoint-every", "60"]
+    conf = _write(tmp_path / "v.yml", {**FAST, "validation": {"seeds": [1000], "start": 0, "every": 60}})
+    cmd = [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "180", "--checkpoint-every", "60"]
     cmd += ["--inline-validation"] if inline else []
     proc = subprocess.Popen(
         [*cmd, "--out", str(out), "--no-progress"], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT

@@ -20,7 +20,6 @@ training times are printed beside the estimates.
 from __future__ import annotations
 
 import argparse
-import csv
 import heapq
 import tempfile
 import time
@@ -32,6 +31,7 @@ from sb3_maddpg.algos import algo_spec, default_config_file
 from sb3_maddpg.config import ConfigError
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.runner import evaluate
+from sb3_maddpg.learning_curve import curve_totals
 from sb3_maddpg.model_builder import build_model, run_hyperparams
 from sb3_maddpg.training_env import make_training_venv
 from sb3_maddpg.validation import validation_seconds
@@ -85,11 +85,10 @@ def makespan(costs: list[float], workers: int) -> float:
 def measured_trainings(folder: Path) -> dict[str, float]:
     """Mean training seconds per episode of each learner in a serial comparison's folder, validation apart."""
     seconds: dict[str, list[float]] = {}
-    for curve in (folder / "models").glob("*/seed*/learning_curve.csv"):
-        with curve.open(newline="") as file:
-            rows = list(csv.DictReader(file))
-        training = float(rows[-1]["time_s"]) - validation_seconds(curve.parent)
-        seconds.setdefault(curve.parent.parent.name, []).append(training / len(rows))
+    for run in folder.glob("models/*/seed*"):
+        wall, episodes = curve_totals(run)
+        if episodes:
+            seconds.setdefault(run.parent.name, []).append((wall - validation_seconds(run)) / episodes)
     return {algo: sum(s) / len(s) for algo, s in seconds.items()}
 
 

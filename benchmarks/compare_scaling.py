@@ -13,9 +13,8 @@ tables (results.csv, results_long.csv) are the serial run's, digit for digit. Th
 from __future__ import annotations
 
 import argparse
-import csv
 import importlib.util
-import resource
+import os
 import subprocess
 import sys
 import tempfile
@@ -23,6 +22,7 @@ import time
 from pathlib import Path
 
 from sb3_maddpg.envs.scenarios import catalogue_settings
+from sb3_maddpg.learning_curve import curve_totals
 from sb3_maddpg.validation import validation_seconds
 
 TABLES = ("results.csv", "results_long.csv")
@@ -37,30 +37,28 @@ def episode_decisions(scenario: str) -> int:
     return int((settings["end"] - settings["begin"]) // settings["delta_time"])
 
 
-CPU: dict[str, float] = {}  # each run's CPU seconds, by its options
+def _machine_cpu() -> float:
+    """CPU seconds the whole machine has spent busy (Linux's /proc/stat): the compare's workers are
+    grandchildren (forked by a server) or Ray's processes, which no rusage of this process counts."""
+    user, nice, system, _idle, _iowait, irq, softirq, steal = map(int, Path("/proc/stat").read_text().split()[1:9])
+    return (user + nice + system + irq + softirq + steal) / os.sysconf("SC_CLK_TCK")
 
 
-def _children_cpu() -> float:
-    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return usage.ru_utime + usage.ru_stime
-
-
-def timed_compare(out: Path, base: list[str], extra: list[str]) -> float:
-    """Run ``sb3-maddpg compare`` into ``out``; its wall time in seconds (exits on a failed run).
+def timed_compare(out: Path, base: list[str], extra: list[str]) -> tuple[float, float]:
+    """Run ``sb3-maddpg compare`` into ``out``; its wall time and CPU time in seconds (exits on a failed run).
 
     :param out: a fresh folder
     :param base: the comparison's options
     :param extra: ``--jobs N`` or ``--ray``
     """
     command = [sys.executable, "-m", "sb3_maddpg.cli", "compare", *base, *extra, "--out", str(out), "--no-progress"]
-    start, before = time.perf_counter(), _children_cpu()
+    start, before = time.perf_counter(), _machine_cpu()
     done = subprocess.run(command, capture_output=True, text=True)
     seconds = time.perf_counter() - start
-    # CPU seconds of the compare and its workers (Ray's are not its children: a --ray run counts its driver only)
-    CPU[" ".join(extra)] = _children_cpu() - before
+    cpu = _machine_cpu() - before  # the machine's: run this on an otherwise idle machine
     if done.returncode != 0:
         sys.exit(f"{' '.join(extra) or 'serial'} failed ({done.returncode}): {done.stderr.strip() or done.stdout[-2000:]}")
-    return seconds
+    return seconds, cpu
 
 
 def print_task_costs(out: Path, wall: float) -> None:
@@ -71,12 +69,9 @@ def print_task_costs(out: Path, wall: float) -> None:
     :param wall: its wall time
     """
     trainings = 0.0
-    for curve in sorted((out / "models").glob("*/seed*/learning_curve.csv")):
-        with curve.open() as file:
-            rows = list(csv.DictReader(file))
-        seconds = float(rows[-1]["time_s"]) if rows else 0.0
+    for run in sorted((out / "models").glob("*/seed*")):
+        seconds, _ = curve_totals(run)
         trainings += seconds
-        run = curve.parent
         print(f"    training {run.parent.name} {run.name}: {seconds:.1f} s ({validation_seconds(run):.1f} s of it validating)")
     print(f"    the rest (evaluations, start-up): {wall - trainings:.1f} s")
 
@@ -110,10 +105,10 @@ def main() -> None:
             out = root / f"run{i}"
             if out.exists():
                 sys.exit(f"{out} exists: give a fresh --out")
-            seconds[name] = timed_compare(out, base, extra)
+            seconds[name], cpu = timed_compare(out, base, extra)
             tables[name] = [(out / t).read_text() for t in TABLES]
-            cores = CPU[" ".join(extra)] / seconds[name]
-            print(f"  {name:<24} {seconds[name]:8.1f} s, {cores:.2f} cores busy on average", flush=True)
+            cores = cpu / seconds[name]
+            print(f"  {name:<24} {seconds[name]:8.1f} s, {cores:.2f} of the machine's cores busy on average", flush=True)
             if i == 0:
                 print_task_costs(out, seconds[name])
 

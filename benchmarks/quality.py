@@ -19,7 +19,6 @@ evaluates every learner's final ``model.zip`` instead.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 from pathlib import Path
@@ -32,6 +31,7 @@ from sb3_maddpg import make_env
 from sb3_maddpg.baselines.joint_dqn import MAX_JOINT_ACTIONS
 from sb3_maddpg.compare import compare, format_cell
 from sb3_maddpg.evaluation.pretrained import export_pretrained
+from sb3_maddpg.learning_curve import curve_totals
 from sb3_maddpg.validation import validation_seconds
 
 # RESCO's repository numbers (DESIGN.md "Reference numbers"); average delay in s/veh.
@@ -64,10 +64,10 @@ def training_minutes(out: Path, algo: str) -> list[float]:
     :param algo: the learner
     """
     minutes = []
-    for curve in sorted((out / "models" / algo).glob("seed*/learning_curve.csv")):
-        rows = list(csv.DictReader(curve.open()))
-        if rows:
-            minutes.append((float(rows[-1]["time_s"]) - validation_seconds(curve.parent)) / 60)
+    for run in sorted((out / "models" / algo).glob("seed*")):
+        wall, episodes = curve_totals(run)
+        if episodes:
+            minutes.append((wall - validation_seconds(run)) / 60)
     return minutes
 
 

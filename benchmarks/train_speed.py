@@ -17,7 +17,6 @@ validation at most 10% of a run; cologne8's 30 episodes in 3 minutes; grid4x4's 
 from __future__ import annotations
 
 import argparse
-import csv
 import os
 import subprocess
 import sys
@@ -29,6 +28,7 @@ import yaml
 
 from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.envs.scenarios import catalogue_settings
+from sb3_maddpg.learning_curve import curve_totals
 from sb3_maddpg.validation import validation_seconds
 
 
@@ -75,8 +75,7 @@ def timed_training(algo: str, scenario: str, decisions: int, out: Path, config: 
     wall = time.perf_counter() - start
     if done.returncode != 0:
         sys.exit(f"{algo} failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
-    with (out / "learning_curve.csv").open() as file:
-        episodes = sum(1 for _ in csv.DictReader(file))
+    _, episodes = curve_totals(out)
     return {"wall": wall, "validation": validation_seconds(out), "episodes": episodes}
 
 

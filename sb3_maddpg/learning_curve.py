@@ -115,5 +115,19 @@ class LearningCurveCallback(BaseCallback):
             monitor.close()
 
 
+def curve_totals(run: Path) -> tuple[float, int]:
+    """A run's wall-clock seconds (its learning curve's last ``time_s``, validation included) and its
+    finished episodes; ``(0.0, 0)`` before its first episode.
+
+    :param run: the run's folder
+    """
+    path = run / "learning_curve.csv"
+    if not path.is_file():
+        return 0.0, 0
+    with path.open(newline="") as file:
+        rows = list(csv.DictReader(file))
+    return (float(rows[-1]["time_s"]), len(rows)) if rows else (0.0, 0)
+
+
 def _traffic(row: dict[str, str]) -> dict[str, object]:
     return {"teleports": int(row["teleports"]), "gridlock": int(row["gridlock"]), "sim_error": row["sim_error"]}

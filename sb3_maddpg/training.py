@@ -269,9 +269,8 @@ def _resumed(run: dict[str, Any], out: Path, checkpoint_every: int | None, **exp
     # The catalogue's defaults the run started under, if they changed since.
     settings = trained_settings(hyperparams["env_kwargs"], run.get("scenario_settings"), run["scenario"], net.scenario, None)
     every = run.get("checkpoint_every") if checkpoint_every is None else checkpoint_every
-    start = _Start(net, hyperparams, settings, int(run["n_timesteps"]), str(where), every, checkpoint=checkpoint)
-    start.device, start.threads = run.get("device"), run.get("threads")
-    return start
+    recorded = {"device": run.get("device"), "threads": run.get("threads")}
+    return _Start(net, hyperparams, settings, int(run["n_timesteps"]), str(where), every, checkpoint=checkpoint, **recorded)
 
 
 def _record(algo: str, seed: int, config_key: str | None, start: _Start, device: str | None) -> dict[str, Any]:

@@ -18,7 +18,6 @@ import concurrent.futures
 import copy
 import math
 import multiprocessing
-import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,7 +27,7 @@ import yaml
 
 from sb3_maddpg import config as cfg
 from sb3_maddpg.algos import default_config_file
-from sb3_maddpg.common.threads import use_free_cores
+from sb3_maddpg.common.threads import pin_threads
 from sb3_maddpg.common.utils import write_atomic
 from sb3_maddpg.envs.errors import SimulationError
 from sb3_maddpg.envs.network import Network
@@ -271,9 +270,8 @@ def _work(
     ``threads``: torch's threads, 1 in each of several workers, as compare's training processes), saying
     how each one ended."""
     optuna = _optuna()
-    if threads is not None:  # the trainings keep it (their threads="auto" reads it)
-        os.environ["OMP_NUM_THREADS"] = str(threads)
-        use_free_cores()
+    if threads is not None:
+        pin_threads(threads)
     study = _study(search, storage, study_name, search.seed * 1000 + worker)
     if len(study.trials) >= trials:
         return

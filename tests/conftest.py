@@ -233,3 +233,22 @@ def one_thread() -> Iterator[None]:
 
 class Interrupted(Exception):
     """Stands for a kill right after a checkpoint was written."""
+
+
+@contextlib.contextmanager
+def killed_at_the_second_checkpoint(monkeypatch: pytest.MonkeyPatch) -> Iterator[list[Path]]:
+    """A training that saves its first checkpoint and is killed (:class:`Interrupted`) as it would save the
+    second; yields the folders of the checkpoints saved (the first)."""
+    from sb3_maddpg import checkpoint
+
+    save, saved = checkpoint.save_checkpoint, []
+
+    def save_once_then_stop(*args: Any, **kwargs: Any) -> None:
+        if saved:
+            raise Interrupted
+        saved.append(save(*args, **kwargs))
+
+    with monkeypatch.context() as patch:
+        patch.setattr(checkpoint, "save_checkpoint", save_once_then_stop)
+        with pytest.raises(Interrupted):
+            yield saved

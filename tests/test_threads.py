@@ -7,9 +7,8 @@ import warnings
 import pytest
 import torch as th
 import yaml
-from conftest import Interrupted
+from conftest import killed_at_the_second_checkpoint
 
-from sb3_maddpg import checkpoint
 from sb3_maddpg.common import threads as threads_module
 from sb3_maddpg.common.threads import apply_threads, free_threads, usable_cores, use_free_cores
 from sb3_maddpg.config import ConfigError
@@ -55,17 +54,9 @@ def test_a_run_records_its_thread_count_and_its_resume_takes_it_again(tmp_path, 
     """A thread count can change a result's last bits: a run keeps the one it started on, also when resumed
     on a machine whose free cores say otherwise."""
     monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
-    out, save, saved = tmp_path / "run", checkpoint.save_checkpoint, []
-
-    def save_once_then_stop(*args, **kwargs):
-        if saved:
-            raise Interrupted
-        saved.append(save(*args, **kwargs))
-
-    with monkeypatch.context() as patch:
-        patch.setattr(checkpoint, "save_checkpoint", save_once_then_stop)
-        with pytest.raises(Interrupted):
-            train("maddpg", "tiny", out, timesteps=120, checkpoint_every=30, threads=2, progress_bar=False)
+    out = tmp_path / "run"
+    with killed_at_the_second_checkpoint(monkeypatch):
+        train("maddpg", "tiny", out, timesteps=120, checkpoint_every=30, threads=2, progress_bar=False)
     assert yaml.safe_load((out / "config.yml").read_text())["threads"] == 2
     th.set_num_threads(1)
     monkeypatch.setattr(threads_module, "free_threads", lambda *args, **kwargs: 1)  # a busy machine now

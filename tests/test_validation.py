@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 import torch as th
 import yaml
-from conftest import Interrupted, torch_on_one_thread
+from conftest import killed_at_the_second_checkpoint, torch_on_one_thread
 
 from sb3_maddpg import checkpoint
 from sb3_maddpg import compare as cmp
@@ -162,18 +162,8 @@ def test_resumed_run_restores_its_validation_history(
     """What the killed run validated after its last checkpoint is dropped; the resumed run ends as an uninterrupted one."""
     conf = config_file(tmp_path, "validated", validation={**VALIDATION, "start": EPISODE})
     out = tmp_path / "run"
-    save = checkpoint.save_checkpoint
-    calls = []
-
-    def save_once_then_stop(*args, **kwargs):
-        if calls:
-            raise Interrupted
-        calls.append(save(*args, **kwargs))
-
-    with monkeypatch.context() as patch:
-        patch.setattr(checkpoint, "save_checkpoint", save_once_then_stop)
-        with pytest.raises(Interrupted):
-            train("maddpg", "tiny", out, config_file=conf, timesteps=TOTAL, checkpoint_every=2 * EPISODE, progress_bar=False)
+    with killed_at_the_second_checkpoint(monkeypatch) as calls:
+        train("maddpg", "tiny", out, config_file=conf, timesteps=TOTAL, checkpoint_every=2 * EPISODE, progress_bar=False)
     # Killed at the second checkpoint (4 episodes): validations at 30 and 60 are in the first one, 90 and 120 were after it.
     assert [int(r["timesteps"]) for r in rows(out / "validation.csv")] == [30, 60, 90, 120]
     assert sorted(p.name for p in calls[0].iterdir()) == sorted(

@@ -75,7 +75,7 @@ _WATCH = LoadWatch()
 def free_threads(processes: int = 1, others: float | None = None) -> int:
     """Threads for each of ``processes`` processes that share this process's free cores (at least 1).
 
-    :param processes: processes that run side by side on these cores (compare's jobs, a training and its validation)
+    :param processes: processes that run side by side on these cores
     :param others: the cores other work keeps busy (default: the load average now, less this process's own use)
     """
     if processes < 1:
@@ -102,6 +102,16 @@ def use_free_cores(processes: int = 1, threads: int | None = None) -> int:
     if torch.get_num_threads() != threads:
         torch.set_num_threads(threads)
     return threads
+
+
+def pin_threads(threads: int) -> int:
+    """Set this process's thread count for good: torch's, and ``OMP_NUM_THREADS``, which the trainings it
+    runs keep (their ``threads="auto"`` reads it); a worker among several sharing the cores.
+
+    :param threads: the count
+    """
+    os.environ["OMP_NUM_THREADS"] = str(threads)
+    return use_free_cores(threads=threads)
 
 
 def check_threads(threads: Any) -> None:

@@ -10,7 +10,6 @@ table marks its row) and the others go on; nothing of it is kept, so the next ca
 
 from __future__ import annotations
 
-import os
 import time
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -18,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from sb3_maddpg.common.threads import use_free_cores
+from sb3_maddpg.common.threads import pin_threads
 from sb3_maddpg.compare.folder import ComparisonFolder
 from sb3_maddpg.compare.pools import LocalPool, TaskFailed, WorkerDied, ray_pool
 from sb3_maddpg.compare.progress import ProgressBar
@@ -55,9 +54,7 @@ def run_task(task: Task, root: str, settings: Mapping[str, Any], network: Networ
     :param network: its network
     :param retrain: train again over a mismatched run (trainings)
     """
-    # Several workers share the cores: one thread each; the trainings keep it (their threads="auto" reads it).
-    os.environ["OMP_NUM_THREADS"] = "1"
-    use_free_cores()
+    pin_threads(1)  # several workers share the cores
     folder = ComparisonFolder(Path(root))
     if task.kind == "train":
         return train_learner(folder, task.name, settings, task.seed, False, network, retrain=retrain)

@@ -22,6 +22,7 @@ nav:
   - Ablations: ablations.md
   - Training speed: speed.md
   - Your own network: own-network.md
+  - One default: defaults.md
   - Reliability: reliability.md
   - CLI reference: cli.md
   - Contributing: contributing.md

@@ -10,7 +10,7 @@
 # Gaussian exploration noise on the scores.
 
 default:
-  n_timesteps: 36000
+  n_timesteps: 10800  # 30 episodes of 360 decisions, as MADDPG's default
   policy: MlpPolicy
   learning_rate: !!float 1e-3
   buffer_size: 100000

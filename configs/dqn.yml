@@ -7,7 +7,7 @@
 # run, hard target update every 500 decisions, one update per decision.
 
 default:
-  n_timesteps: 36000
+  n_timesteps: 10800  # 30 episodes of 360 decisions, as MADDPG's default
   policy: MlpPolicy
   learning_rate: !!float 1e-3
   buffer_size: 100000

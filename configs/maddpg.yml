@@ -1,39 +1,77 @@
 # MADDPG hyperparameters (rl-zoo format). `default` applies to every scenario; a scenario's entry
 # (its name or its gymnasium id) updates it (sb3-maddpg train merges them; rl-zoo3 reads an entry alone).
 # Grouped settings are dicts: exploration (rollout_actions, noise_std, fraction, initial_eps,
-# final_eps), actor_update (gradient, other_actions), critic_update (loss, reward_scale, shared_reward).
-# `paper` is the paper's Table 1, exactly:
+# final_eps), actor_update (gradient, other_actions), critic_update (loss, reward_scale, shared_reward);
+# an entry's group changes the fields it names. `validation: null` drops the default's validation.
+# `paper` is the paper's Table 1, exactly (the class defaults are Table 1 as well):
 #   sb3-maddpg train --algo maddpg --scenario paper-standin --config-key paper --out runs/paper
-# The class defaults are Table 1 as well; `default` changes only the learning-rate schedule.
 
+# The one default, for any network without an entry (docs/defaults.md says what each key does there
+# and what it was measured on). What it derives from the network: lights of the same shape (lanes
+# and phases) share one actor; each light's critic reads its own and its neighbouring lights'
+# observations and actions, and gives one value per own phase; the actors follow the exact gradient
+# of their expected Q over their phases. Random actions fall from 1 to 0 over 80% of the run (the
+# first policies would jam the network), the critics fit the TD error with the Huber loss (a jam's
+# TD errors are huge), and from episode 10 on every second episode's policy plays four held-out SUMO
+# seeds; the run keeps the best as best_model.zip. 30 episodes of 360 decisions (10 s).
 default:
-  n_timesteps: 36000
+  n_timesteps: 10800
   policy: MlpPolicy
   learning_rate: lin_1e-3  # 1e-3 decayed linearly to 0 over the run
+  learning_starts: 360
+  exploration:
+    fraction: 0.8
+    initial_eps: 1.0
+    final_eps: 0.0
+  actor_update:
+    gradient: expected
+  critic_update:
+    loss: huber
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  validation:
+    seeds: [1000, 1001, 1002, 1003]
+    start: 3600
+    every: 720
 
+# The entries below were tuned by hand before the default above existed; each names the keys in which it
+# differs from it (rl-zoo3, which reads an entry alone, gets the class defaults, Table 1, for the others).
 paper:
   n_timesteps: 3600000  # 1,000 episodes of 3,600 one-second steps, as in the paper
   buffer_size: 100000
+  learning_starts: 1000
   batch_size: 512
   gamma: 0.95
   tau: 0.01
   learning_rate: !!float 1e-3
-  critic_update:
-    reward_scale: 1.0
   exploration:
     noise_std: 0.01
+    fraction: 0.0
+    initial_eps: 0.0
+  actor_update:
+    gradient: gumbel
+  critic_update:
+    loss: mse
+    reward_scale: 1.0
   train_freq: 1
   gradient_steps: 1
   max_grad_norm: 1.0
   policy_kwargs: "dict(net_arch=[64, 64])"
+  validation: null
   env_kwargs:
     preset: paper
 
 # Scenario entries are keyed by gymnasium id so that rl-zoo3 (python -m sb3_maddpg.zoo) reads them too.
 sb3_maddpg/tiny-v0:
-  n_timesteps: 1500  # 50 episodes of 30 decisions (10 s each, the resco preset)
+  # 50 episodes of 30 decisions (10 s each, the resco preset) train in about half a minute and beat
+  # random control: Table 1 with the default's learning-rate decay (the tests' settings).
+  n_timesteps: 1500
   policy: MlpPolicy
   learning_starts: 100
+  exploration: {fraction: 0.0, initial_eps: 0.0}
+  actor_update: {gradient: gumbel}
+  critic_update: {loss: mse}
+  policy_kwargs: "dict()"
+  validation: null
   env_kwargs:
     preset: resco
 
@@ -45,8 +83,8 @@ sb3_maddpg/cologne8-v0:
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
-  actor_update:
-    gradient: expected
+  exploration: {fraction: 0.0, initial_eps: 0.0}  # the default's: the noise layer alone
+  critic_update: {loss: mse}
   policy_kwargs: "dict(critic_input='neighbours', own_action_head=True)"
   validation:
     seeds: [1000, 1001]
@@ -68,6 +106,7 @@ sb3_maddpg/grid4x4-v0:
     fraction: 0.8
     initial_eps: 1.0
     final_eps: 0.0
+  critic_update: {loss: mse}
   actor_update:
     gradient: expected
   policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
@@ -83,8 +122,10 @@ sb3_maddpg/paper-standin-v0:
   n_timesteps: 10800
   policy: MlpPolicy
   learning_starts: 360
-  critic_update:
-    loss: huber
+  exploration: {fraction: 0.0, initial_eps: 0.0}
+  actor_update: {gradient: gumbel}
+  policy_kwargs: "dict()"
+  validation: null
   env_kwargs:
     delta_time: 10
 

@@ -209,6 +209,7 @@ def cmd_compare(args: argparse.Namespace, console: Console) -> int:
             seeds=args.seeds,
             timesteps=args.timesteps,
             load_best=args.load_best,
+            config_key=args.config_key,
             retrain_mismatched=args.retrain_mismatched,
             progress=not args.no_progress,
             jobs=args.jobs,
@@ -401,6 +402,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="every learner's budget (default: configs/maddpg.yml's n_timesteps; resumed: the comparison's)",
     )
     cp.add_argument("--seeds", help="training and evaluation seeds (default 0,1,2; resumed: the comparison's)")
+    cp.add_argument(
+        "--config-key",
+        help="every learner's entry of its configs/<algo>.yml (default: the scenario's, else `default`; "
+        "`default`: the untuned default on a catalogue scenario too; resumed: the comparison's)",
+    )
     cp.add_argument(
         "--out", required=True, help="the comparison's folder; an existing one is resumed (no network options needed)"
     )

@@ -5,7 +5,7 @@ plus ``default``, whose values every scenario starts from. Each entry holds the 
 constructor arguments and rl-zoo's special keys: ``n_timesteps``, ``policy``, ``policy_kwargs``
 (a Python expression in a string, as rl-zoo writes it), ``env_kwargs`` and ``n_envs``, and our
 ``validation`` (model selection on held-out seeds: :class:`ValidationSettings`, run by
-:mod:`sb3_maddpg.validation`). A learning
+:mod:`sb3_maddpg.validation`; ``validation: null`` in an entry drops the default's). A learning
 rate may be ``lin_<value>`` (linear decay to 0, as in rl-zoo). Unknown keys are an error that
 names them and the closest valid key.
 """
@@ -161,6 +161,8 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
                 raise ConfigError(f"{where}: {key} is now {group}.{field}: write `{group}: {{{field}: {value!r}}}`")
             raise ConfigError(f"{where}: unknown key {key!r} for {algo_class.__name__}{did_you_mean(key, valid)}")
         expected = SPECIAL_KEYS.get(key)
+        if key == "validation" and value is None:  # an entry's way to drop the default's validation
+            continue
         if key in COUNT_KEYS and isinstance(value, float) and value.is_integer():
             continue
         if (expected is not None and not isinstance(value, expected)) or (expected is int and isinstance(value, bool)):
@@ -204,6 +206,8 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
     nested["env_kwargs"] = {**merged.get("env_kwargs", {}), **own.get("env_kwargs", {})}
     merged.update(copy.deepcopy(own))
     merged.update(copy.deepcopy(nested))
+    if merged.get("validation", ()) is None:
+        del merged["validation"]  # `validation: null`: this entry selects no model
     for key in COUNT_KEYS:
         if key in merged:
             merged[key] = int(merged[key])
@@ -348,7 +352,7 @@ def check_key(data: Mapping[str, Any], key: str, source: str) -> None:
     :param source: the file's name, for the message
     """
     if key not in data:
-        hint = did_you_mean(key, [k for k in data if k != "default"], f"; its entries: {', '.join(data)}")
+        hint = did_you_mean(key, list(data), f"; its entries: {', '.join(data)}")
         raise ConfigError(f"{source} has no entry {key!r}{hint}")
 
 

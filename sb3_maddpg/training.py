@@ -163,6 +163,8 @@ def train(
     if announce is not None:
         done = f", from its checkpoint at {checkpoint.step} decisions" if checkpoint is not None else ""
         checks = f", validated on seeds {', '.join(map(str, validation.seeds))}" if validation is not None else ""
+        if validation is not None and validation.start > start.n_timesteps:
+            checks = f", no validation (validation.start {validation.start} is past the budget)"
         on = f"torch on {start.threads} thread{'s' if start.threads > 1 else ''}"
         announce(
             f"training {algo} (seed {seed}) on {net.label} with {start.where}: {start.n_timesteps} decisions{done}{checks}, "

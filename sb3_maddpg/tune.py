@@ -422,6 +422,6 @@ def _validation(base: Mapping[str, Any], where: str, say: Callable[[str], None])
     if settings.start > n_timesteps:
         raise cfg.ConfigError(
             f"{where}: validation.start {settings.start} is past the trials' budget of {n_timesteps} decisions: "
-            "no trial would be scored"
+            "no trial would be scored: give --timesteps above it, or an entry (-c FILE) whose validation starts earlier"
         )
     return dict(validation)

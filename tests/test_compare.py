@@ -250,8 +250,9 @@ def test_a_model_without_its_training_record_is_refused(tmp_path: Path) -> None:
     [
         ("--algos", "fixed,dqnn", "unknown controller(s) 'dqnn'; use a comma-separated list of fixed, max-pressure, random"),
         ("--seeds", "0,one", "--seeds must be comma-separated integers"),
+        ("--config-key", "defualt", "maddpg.yml has no entry 'defualt'; did you mean 'default'?"),
     ],
-    ids=["unknown-algo", "bad-seeds"],
+    ids=["unknown-algo", "bad-seeds", "misspelled-entry"],
 )
 def test_bad_options_are_one_line_errors(tmp_path: Path, capsys, option: str, value: str, match: str) -> None:
     args = {"--scenario": "tiny", "--algos": "fixed", "--seeds": "0", "--out": str(tmp_path / "out"), option: value}
@@ -450,3 +451,26 @@ def test_a_run_recorded_with_0_1_0s_flat_maddpg_settings_matches_their_groups() 
     assert compare_settings.run_mismatch(run, "maddpg", 0, settings, expected) is None
     run["hyperparams"] = {**flat, "critic_loss": "mse"}
     assert "critic_update" in compare_settings.run_mismatch(run, "maddpg", 0, settings, expected)
+
+
+def test_a_run_that_spells_out_a_default_value_matches_one_that_leaves_it_out() -> None:
+    settings = cmp.resolve_settings("tiny", ["maddpg"], [0], 60)
+    expected = compare_settings.expected_hyperparams("maddpg", settings)
+    spelled = {**expected["hyperparams"], "buffer_size": 100_000, "exploration": {"rollout_actions": "sample"}}
+    run = {"algo": "maddpg", "seed": 0, "n_timesteps": 60, "hyperparams": spelled, "policy_kwargs": expected["policy_kwargs"]}
+    assert compare_settings.run_mismatch(run, "maddpg", 0, settings, expected) is None
+    run["hyperparams"] = {**spelled, "exploration": {"rollout_actions": "greedy"}}
+    assert "exploration" in compare_settings.run_mismatch(run, "maddpg", 0, settings, expected)
+
+
+def test_the_default_entry_is_compared_recorded_and_resumed(tmp_path: Path) -> None:
+    out = tmp_path / "untuned"
+    result = cmp.compare("tiny", "fixed,maddpg", out, seeds="0", timesteps=30, config_key="default", progress=False)
+    assert result["settings"]["config_key"] == "default"
+    run = yaml.safe_load((out / "models" / "maddpg" / "seed0" / "config.yml").read_text())
+    assert run["config_key"] == "default" and run["hyperparams"]["critic_update"] == {"loss": "huber"}  # not tiny's entry
+    assert cmp.compare(None, None, out, progress=False)["settings"]["config_key"] == "default"
+    with pytest.raises(ConfigError, match=r"config_key: 'default' there, None now"):
+        cmp.compare("tiny", "fixed,maddpg", out, seeds="0", timesteps=30, progress=False)
+    with pytest.raises(ConfigError, match=r"no entry 'defualt'.*did you mean 'default'"):
+        cmp.compare("tiny", "fixed,maddpg", tmp_path / "other", seeds="0", timesteps=30, config_key="defualt", progress=False)

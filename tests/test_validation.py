@@ -156,6 +156,12 @@ def test_bad_validation_entries_are_named(validation: object, match: str) -> Non
         cfg.resolve({"tiny": {"validation": validation}}, "tiny", MADDPG)
 
 
+def test_an_entry_drops_the_defaults_validation_with_null() -> None:
+    data = {"default": {"validation": {"seeds": [1000], "start": 30}}, "tiny": {"validation": None}}
+    assert "validation" not in cfg.resolve(data, "tiny", MADDPG)
+    assert cfg.resolve(data, "cologne8", MADDPG)["validation"] == {"seeds": [1000], "start": 30}
+
+
 def test_resumed_run_restores_its_validation_history(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, one_thread: None
 ) -> None:

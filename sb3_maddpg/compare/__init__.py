@@ -24,6 +24,9 @@ Rules of the comparison:
   ``train`` counts them for every algorithm): ``timesteps``, or else the ``n_timesteps`` of the
   MADDPG configuration of the scenario (``configs/maddpg.yml``); each learner's own
   ``n_timesteps`` is ignored.
+- **Entries**: every learner trains with its ``configs/<algo>.yml`` entry for the scenario (``default``
+  updated by the scenario's entry), or with the entry ``config_key`` names (``--config-key default``: the
+  one default, no scenario entry), recorded in compare.json; a resumed folder keeps its entry.
 - **Environment settings**: every controller runs under the same ``env_kwargs``: those of the MADDPG
   configuration of the scenario (its ``default`` entry updated by the scenario's entry, as
   ``sb3-maddpg train`` resolves it without ``--config-key``; your own files get the ``default``

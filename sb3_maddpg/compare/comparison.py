@@ -42,6 +42,7 @@ def compare(
     console: Console | None = None,
     jobs: int | None = None,
     ray: bool | str = False,
+    config_key: str | None = None,
 ) -> dict[str, Any]:
     """Train, evaluate and tabulate a comparison (see :mod:`sb3_maddpg.compare`); resumable.
 
@@ -67,6 +68,8 @@ def compare(
         worker process (:mod:`~sb3_maddpg.compare.parallel`; None or 1 without ``ray``: one after another here)
     :param ray: run the tasks on Ray: True for a local Ray (``jobs`` CPUs, default all), or a cluster's
         address (``ray.init(address=...)``; ``jobs`` default: the cluster's CPUs)
+    :param config_key: every learner's entry in its ``configs/<algo>.yml`` (``"default"``: the untuned
+        default, no scenario entry; None: the scenario's entry, else ``default``; resumed: the comparison's)
     """
     parse_jobs(jobs)
     if network is None:  # resume: what is not given is the comparison's
@@ -75,9 +78,10 @@ def compare(
         controllers = previous.get("controllers") if controllers is None else controllers
         seeds = previous.get("seeds") if seeds is None else seeds
         timesteps = previous.get("timesteps") if timesteps is None else timesteps
+        config_key = previous.get("config_key") if config_key is None else config_key
     names, seed_list = parse_controllers(controllers), parse_seeds((0, 1, 2) if seeds is None else seeds)
     network = Network.of(network)
-    settings = {**resolve_settings(network, names, seed_list, timesteps, env_kwargs), "load_best": load_best}
+    settings = {**resolve_settings(network, names, seed_list, timesteps, env_kwargs, config_key), "load_best": load_best}
     make_parallel_env(network, **settings["env_kwargs"]).close()  # bad files or lights fail before anything is written
     folder = ComparisonFolder(Path(out_dir))
     check_resumable(folder, settings)

@@ -4,6 +4,8 @@ folder's earlier work was done under the same ones."""
 from __future__ import annotations
 
 import copy
+import dataclasses
+import inspect
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -20,7 +22,7 @@ from sb3_maddpg.model_builder import run_hyperparams
 from sb3_maddpg.runs import load_run_config
 
 # compare.json entries that must match for a folder's results to be reused.
-SETTINGS_KEYS = ("timesteps", "env_kwargs")
+SETTINGS_KEYS = ("timesteps", "env_kwargs", "config_key")
 
 
 def default_controllers() -> list[str]:
@@ -61,15 +63,20 @@ def parse_seeds(value: str | Sequence[int]) -> list[int]:
     return list(dict.fromkeys(seeds))
 
 
-def learner_config(algo: str, scenario: str | None) -> dict[str, Any]:
-    """A learner's hyperparameters for a scenario, resolved as ``train`` does without ``config_key``.
+def learner_config(algo: str, scenario: str | None, config_key: str | None = None) -> dict[str, Any]:
+    """A learner's hyperparameters for a scenario, resolved as ``train`` resolves them.
 
     :param algo: a registered learner's name
     :param scenario: the catalogue scenario, or None for your own files (the ``default`` entry)
+    :param config_key: the entry of ``configs/<algo>.yml`` to use instead of the scenario's (``default``: no
+        scenario entry)
     """
     path = algos.default_config_file(algo)
     algo_class = algos.algo_spec(algo).load_class()
-    return cfg.resolve(cfg.load_file(path), scenario or "default", algo_class, source=str(path))
+    data = cfg.load_file(path)
+    if config_key is not None:
+        cfg.check_key(data, config_key, str(path))
+    return cfg.resolve(data, config_key or scenario or "default", algo_class, source=str(path))
 
 
 def resolve_settings(
@@ -78,6 +85,7 @@ def resolve_settings(
     seeds: Sequence[int],
     timesteps: int | None,
     env_kwargs: Mapping[str, Any] | None = None,
+    config_key: str | None = None,
 ) -> dict:
     """The settings of a comparison; refuses learners whose configuration wants other env settings.
 
@@ -86,23 +94,24 @@ def resolve_settings(
     :param seeds: from :func:`parse_seeds`
     :param timesteps: the training budget of every learner (default: MADDPG's ``n_timesteps``)
     :param env_kwargs: env settings over the configuration's (``begin``, ``end``, ``preset``, ...)
+    :param config_key: every learner's entry in its ``configs/<algo>.yml`` (None: the scenario's, else ``default``)
     """
     network = Network.of(network)
     scenario = network.scenario
-    reference = learner_config("maddpg", scenario)
+    reference = learner_config("maddpg", scenario, config_key)
     overrides = dict(env_kwargs or {})
     cfg.check_env_settings(overrides, "env settings")
     env_kwargs = {**reference["env_kwargs"], **overrides}
     budget = int(timesteps if timesteps is not None else reference.get("n_timesteps", 10_000))
     budget = cfg.check_timesteps(budget)
     for algo in (c for c in controllers if c in algos.ALGOS):
-        own = {**learner_config(algo, scenario)["env_kwargs"], **overrides}
+        own = {**learner_config(algo, scenario, config_key)["env_kwargs"], **overrides}
         if own != env_kwargs:
             raise cfg.ConfigError(
                 f"configs/{algo}.yml asks for env settings {own} on {network.label}, but the comparison runs every "
                 f"controller under configs/maddpg.yml's {env_kwargs}: make the two entries' env_kwargs agree"
             )
-    source = f"configs/maddpg.yml [{scenario or 'default'}]" + (" and the command line" if overrides else "")
+    source = f"configs/maddpg.yml [{config_key or scenario or 'default'}]" + (" and the command line" if overrides else "")
     return {
         "scenario": network.label,
         "network": network.record(),
@@ -113,6 +122,7 @@ def resolve_settings(
         "env_kwargs": env_kwargs,
         "env_overrides": overrides,
         "env_kwargs_source": source,
+        "config_key": config_key,
         "seed_rule": "a learner trained with seed S is evaluated with seed S; rule-based controllers on the same seeds",
     }
 
@@ -157,7 +167,11 @@ def expected_hyperparams(algo: str, settings: Mapping[str, Any]) -> dict[str, An
     """
     algo_class = algos.algo_spec(algo).load_class()
     hyperparams, _ = run_hyperparams(
-        algos.default_config_file(algo), None, settings["network"]["scenario"], algo_class, dict(settings["env_overrides"])
+        algos.default_config_file(algo),
+        settings.get("config_key"),
+        settings["network"]["scenario"],
+        algo_class,
+        dict(settings["env_overrides"]),
     )
     recorded = {k: v for k, v in hyperparams.items() if k != "policy_kwargs"}
     # through YAML as config.yml is written, so that a value compares with what a run reads back
@@ -200,6 +214,20 @@ def _grouped(hyperparams: Mapping[str, Any]) -> dict[str, Any]:
     return grouped
 
 
+def _filled(algo_class: type, hyperparams: Mapping[str, Any]) -> dict[str, Any]:
+    """Hyperparameters with the constructor's defaults for the keys they leave out and each settings group's
+    defaults for the fields it leaves out: a key spelled out at its default value is no difference."""
+    signature = inspect.signature(algo_class.__init__).parameters.items()
+    filled = {k: p.default for k, p in signature if p.default is not inspect.Parameter.empty and k not in cfg.RESERVED}
+    filled.update(hyperparams)
+    for group in cfg.SETTINGS_GROUPS:
+        if group.group in filled:
+            value = filled[group.group]
+            fields = dataclasses.asdict(value) if dataclasses.is_dataclass(value) else dict(value or {})
+            filled[group.group] = {**dataclasses.asdict(group()), **fields}
+    return filled
+
+
 def run_mismatch(
     run: Mapping[str, Any], algo: str, seed: int, settings: Mapping[str, Any], expected: Mapping[str, Any]
 ) -> str | None:
@@ -236,6 +264,8 @@ def run_mismatch(
     there, want = run["hyperparams"], expected["hyperparams"]
     if algo == "maddpg":
         there = _grouped(there)  # a folder's runs from 0.1.0 record MADDPG's settings flat
+    algo_class = algos.algo_spec(algo).load_class()
+    there, want = _filled(algo_class, there), _filled(algo_class, want)
     keys = [k for k in dict.fromkeys([*want, *there]) if k not in UNCHECKED_HYPERPARAMS]
     changed = _differences(there, want, keys) + _differences(run, expected, ["policy_kwargs"])
     if changed:

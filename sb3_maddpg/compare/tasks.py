@@ -60,6 +60,7 @@ def train_learner(
             network,
             folder.run_dir(algo, seed),
             env_kwargs=settings.get("env_overrides"),
+            config_key=settings.get("config_key"),
             timesteps=settings["timesteps"],
             seed=seed,
             overwrite=retrain,

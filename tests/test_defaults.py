@@ -1,0 +1,91 @@
+"""The one default: configs/maddpg.yml's ``default`` entry, what it derives from a network (docs/defaults.md
+says the same), and that it learns. Real SUMO, real trainings."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sb3_maddpg.algos import default_config_file
+from sb3_maddpg.common.agent_layout import AgentLayout
+from sb3_maddpg.envs.network import Network
+from sb3_maddpg.evaluation.runner import evaluate
+from sb3_maddpg.maddpg import MADDPG
+from sb3_maddpg.model_builder import build_model, run_hyperparams
+from sb3_maddpg.training import train
+from sb3_maddpg.training_env import make_training_venv
+
+pytestmark = pytest.mark.usefixtures("no_sumo_left")
+
+
+def default_model(scenario: str, tmp_path: Path) -> MADDPG:
+    """MADDPG built from the ``default`` entry on a catalogue scenario, as ``train --config-key default`` builds it."""
+    hyperparams, where = run_hyperparams(default_config_file("maddpg"), "default", scenario, MADDPG, None)
+    venv = make_training_venv("maddpg", Network.of(scenario), hyperparams["env_kwargs"], 1, 0)
+    try:
+        return build_model(MADDPG, hyperparams, venv, 0, 0, tmp_path, where)
+    finally:
+        venv.close()
+
+
+def read_features(model: MADDPG, agent: int) -> set[int]:
+    """The joint-input features (observations, then one-hot actions) that agent's critic has weights on."""
+    weight = model.policy.critic.input_layer.weight[agent]
+    return set((weight.abs().sum(dim=1) > 0).nonzero().flatten().tolist())
+
+
+def neighbourhood(layout: AgentLayout, agent: int) -> set[int]:
+    """Its own observation, and its neighbours' observations and actions: what the docs say its critic reads."""
+    offsets = np.cumsum([layout.obs_dim, *layout.n_actions])
+    features = set(range(layout.obs_dim)[layout.obs_slices[agent]])
+    for j in layout.neighbours[agent]:
+        features |= set(range(layout.obs_dim)[layout.obs_slices[j]]) | set(range(offsets[j], offsets[j + 1]))
+    return features
+
+
+def test_grid4x4s_sixteen_alike_lights_share_one_actor_and_each_critic_reads_its_neighbourhood(tmp_path: Path) -> None:
+    model = default_model("grid4x4", tmp_path)
+    layout, actor = model.agent_layout, model.policy.actor
+    assert layout.n_agents == 16 and len(set(zip(layout.obs_sizes, layout.n_actions, strict=True))) == 1
+    assert actor.scores.weight.shape[0] == 1 and actor.net_index.tolist() == [0] * 16
+    assert sorted(len(near) for near in layout.neighbours) == [2] * 4 + [3] * 8 + [4] * 4  # corners, edges, centre
+    for agent in range(16):
+        assert read_features(model, agent) == neighbourhood(layout, agent)
+    assert model.policy.critic.head[-1].weight.shape[-1] == 8  # one value per own phase
+
+
+def test_ingolstadt7s_unlike_lights_keep_their_own_actors_and_a_lone_light_reads_itself(tmp_path: Path) -> None:
+    model = default_model("ingolstadt7", tmp_path)
+    layout, actor = model.agent_layout, model.policy.actor
+    shapes = list(zip(layout.obs_sizes, layout.n_actions, strict=True))
+    assert actor.scores.weight.shape[0] == len(set(shapes)) == 7  # no two of its lights have the same lanes and phases
+    for agent in range(layout.n_agents):
+        assert read_features(model, agent) == neighbourhood(layout, agent)
+    lone = [i for i, near in enumerate(layout.neighbours) if not near]
+    assert lone and all(read_features(model, i) == set(range(layout.obs_dim)[layout.obs_slices[i]]) for i in lone)
+    assert model.policy.critic.head[-1].weight.shape[-1] == max(layout.n_actions)
+
+
+def test_the_default_holds_what_the_docs_say(tmp_path: Path) -> None:
+    hyperparams, _ = run_hyperparams(default_config_file("maddpg"), "default", "cologne1", MADDPG, None)
+    model = default_model("cologne1", tmp_path)
+    assert model.exploration.initial_eps == 1.0 and model.exploration.final_eps == 0.0
+    assert model.exploration.fraction == 0.8
+    assert model.critic_update.loss == "huber" and model.actor_update.gradient == "expected"
+    assert hyperparams["validation"] == {"seeds": [1000, 1001, 1002, 1003], "start": 3600, "every": 720}
+    assert hyperparams["n_timesteps"] == 10800 == 30 * 360  # 30 episodes of an hour at 10 s decisions
+
+
+def test_a_short_training_on_tiny_with_the_default_beats_random_control_on_unseen_seeds(tmp_path: Path) -> None:
+    # the default entry (no tiny entry), with tiny's 50-episode budget: too short for its validation
+    said: list[str] = []
+    run = tmp_path / "run"
+    model = train("maddpg", "tiny", run, config_key="default", timesteps=1500, progress_bar=False, announce=said.append)
+    assert "1500 decisions, no validation (validation.start 3600 is past the budget)" in said[0]
+    assert not (run / "validation.csv").exists() and not (run / "best_model.zip").exists()
+    seeds = (7001, 7002)  # neither a training episode's nor a validation seed
+    learned = np.mean([evaluate(str(model), "tiny", seed=s)["delay_mean"] for s in seeds])
+    random = np.mean([evaluate("random", "tiny", seed=s)["delay_mean"] for s in seeds])
+    assert learned < random, (learned, random)

@@ -11,6 +11,7 @@ import contextlib
 import gc
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
 from collections.abc import Callable, Iterator
@@ -144,6 +145,15 @@ def threads_from_free_cores() -> None:
     """The in-process trainings use the cores the machine leaves free, as the package's commands do (the
     suite on a busy machine runs at one-thread speed without OMP_NUM_THREADS)."""
     use_free_cores()
+
+
+@pytest.fixture(autouse=True, scope="session")
+def ctrl_c_not_ignored() -> None:
+    """The interrupt tests send SIGINT to subprocesses, which inherit an ignored SIGINT: a shell runs a
+    background job (``bash .ci/run &``) with SIGINT ignored, and a Python handler here is reset to the
+    default, Ctrl-C's, in a child."""
+    if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture

@@ -71,12 +71,8 @@ def learner_config(algo: str, scenario: str | None, config_key: str | None = Non
     :param config_key: the entry of ``configs/<algo>.yml`` to use instead of the scenario's (``default``: no
         scenario entry)
     """
-    path = algos.default_config_file(algo)
     algo_class = algos.algo_spec(algo).load_class()
-    data = cfg.load_file(path)
-    if config_key is not None:
-        cfg.check_key(data, config_key, str(path))
-    return cfg.resolve(data, config_key or scenario or "default", algo_class, source=str(path))
+    return run_hyperparams(algos.default_config_file(algo), config_key, scenario, algo_class, None)[0]
 
 
 def resolve_settings(

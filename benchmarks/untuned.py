@@ -113,6 +113,9 @@ def main() -> None:
     parser.add_argument("--learners", default=",".join(LEARNERS), help="comma-separated learners")
     parser.add_argument("--out", default="runs/untuned", help="one compare folder per scenario in here (resumed)")
     parser.add_argument("--jobs", type=int, help="compare --jobs: trainings and evaluations N at a time")
+    parser.add_argument(
+        "--retrain-mismatched", action="store_true", help="train again the runs in OUT that another default trained"
+    )
     args = parser.parse_args()
     console = Console()
     learners = args.learners.split(",")
@@ -133,6 +136,7 @@ def main() -> None:
             config_key="default",
             console=console,
             jobs=args.jobs,
+            retrain_mismatched=args.retrain_mismatched,
         )
         rows = {row["controller"]: row for row in result["rows"]}
         seeds = result["settings"]["seeds"]

@@ -13,12 +13,15 @@
 # of their expected Q over their phases. Random actions fall from 1 to 0 over 80% of the run (the
 # first policies would jam the network), the critics fit the TD error with the Huber loss (a jam's
 # TD errors are huge), and from episode 10 on every second episode's policy plays four held-out SUMO
-# seeds; the run keeps the best as best_model.zip. 30 episodes of 360 decisions (10 s).
+# seeds; the run keeps the best as best_model.zip. 30 episodes of 360 decisions (10 s). A gradient step
+# trains every light's critic and actor, so its cost grows with the lights: `train_freq: auto` takes one
+# step per decision for 1-2 lights, every 2 for 3-4, 3 for 5-6, 4 from 7 on.
 default:
   n_timesteps: 10800
   policy: MlpPolicy
   learning_rate: lin_1e-3  # 1e-3 decayed linearly to 0 over the run
   learning_starts: 360
+  train_freq: auto
   exploration:
     fraction: 0.8
     initial_eps: 1.0
@@ -70,26 +73,17 @@ sb3_maddpg/tiny-v0:
   exploration: {fraction: 0.0, initial_eps: 0.0}
   actor_update: {gradient: gumbel}
   critic_update: {loss: mse}
+  train_freq: 1
   policy_kwargs: "dict()"
   validation: null
   env_kwargs:
     preset: resco
 
 sb3_maddpg/cologne8-v0:
-  # RESCO's settings (10 s decisions, 3 s yellow); 30 episodes of 360 decisions. Each critic reads
-  # its own and its neighbouring lights' observations and actions, and gives one value per own phase;
-  # the actors follow the exact gradient of their expected Q over their phases. From episode 10 on,
-  # each episode's policy plays two held-out SUMO seeds; the run keeps the best as best_model.zip.
+  # RESCO's settings (10 s decisions, 3 s yellow) and the default's: 30 episodes of 360 decisions. The
+  # entry is here for rl-zoo3, which reads an entry alone; sb3-maddpg merges it over the default.
   n_timesteps: 10800
   policy: MlpPolicy
-  learning_starts: 360
-  exploration: {fraction: 0.0, initial_eps: 0.0}  # the default's: the noise layer alone
-  critic_update: {loss: mse}
-  policy_kwargs: "dict(critic_input='neighbours', own_action_head=True)"
-  validation:
-    seeds: [1000, 1001]
-    start: 3600
-    every: 360
 
 sb3_maddpg/grid4x4-v0:
   # 100 episodes of 360 decisions (10 s). Random actions fall from 1 to 0 over 80% of the run and
@@ -109,6 +103,7 @@ sb3_maddpg/grid4x4-v0:
   critic_update: {loss: mse}
   actor_update:
     gradient: expected
+  train_freq: 1
   policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
   validation:
     seeds: [1000, 1001]
@@ -124,6 +119,7 @@ sb3_maddpg/paper-standin-v0:
   learning_starts: 360
   exploration: {fraction: 0.0, initial_eps: 0.0}
   actor_update: {gradient: gumbel}
+  train_freq: 1
   policy_kwargs: "dict()"
   validation: null
   env_kwargs:
@@ -146,6 +142,7 @@ sb3_maddpg/ingolstadt21-v0:
     loss: huber
   actor_update:
     gradient: expected
+  train_freq: 1
   policy_kwargs: "dict(critic_input='neighbours')"
   validation:
     seeds: [1000, 1001]

@@ -246,9 +246,11 @@ def _learning_rate(value: Any) -> str | None:
 
 
 def _train_freq(value: Any) -> str | None:
+    if value == "auto":  # MADDPG's: from the number of agents
+        return None
     if isinstance(value, (list, tuple)) and len(value) == 2 and value[1] in ("step", "episode"):
         value = value[0]
-    return count(1)(value) and "a whole number >= 1, or [N, 'step' | 'episode']"
+    return count(1)(value) and "a whole number >= 1, [N, 'step' | 'episode'], or 'auto' (MADDPG)"
 
 
 def _gradient_steps(value: Any) -> str | None:

@@ -10,9 +10,11 @@ import pytest
 
 from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.common.agent_layout import AgentLayout
+from sb3_maddpg.envs import make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.runner import evaluate
 from sb3_maddpg.maddpg import MADDPG
+from sb3_maddpg.maddpg.maddpg import auto_train_freq
 from sb3_maddpg.model_builder import build_model, run_hyperparams
 from sb3_maddpg.training import train
 from sb3_maddpg.training_env import make_training_venv
@@ -54,6 +56,7 @@ def test_grid4x4s_sixteen_alike_lights_share_one_actor_and_each_critic_reads_its
     for agent in range(16):
         assert read_features(model, agent) == neighbourhood(layout, agent)
     assert model.policy.critic.head[-1].weight.shape[-1] == 8  # one value per own phase
+    assert model.train_freq.frequency == 4  # 16 lights: a gradient step every 4 decisions
 
 
 def test_ingolstadt7s_unlike_lights_keep_their_own_actors_and_a_lone_light_reads_itself(tmp_path: Path) -> None:
@@ -66,6 +69,7 @@ def test_ingolstadt7s_unlike_lights_keep_their_own_actors_and_a_lone_light_reads
     lone = [i for i, near in enumerate(layout.neighbours) if not near]
     assert lone and all(read_features(model, i) == set(range(layout.obs_dim)[layout.obs_slices[i]]) for i in lone)
     assert model.policy.critic.head[-1].weight.shape[-1] == max(layout.n_actions)
+    assert model.train_freq.frequency == 4  # 7 lights
 
 
 def test_the_default_holds_what_the_docs_say(tmp_path: Path) -> None:
@@ -76,6 +80,22 @@ def test_the_default_holds_what_the_docs_say(tmp_path: Path) -> None:
     assert model.critic_update.loss == "huber" and model.actor_update.gradient == "expected"
     assert hyperparams["validation"] == {"seeds": [1000, 1001, 1002, 1003], "start": 3600, "every": 720}
     assert hyperparams["n_timesteps"] == 10800 == 30 * 360  # 30 episodes of an hour at 10 s decisions
+    assert hyperparams["train_freq"] == "auto" and model.gradient_steps == 1
+    assert model.train_freq.frequency == 1  # cologne1's one light: a step per decision
+
+
+def test_train_freq_auto_takes_a_gradient_step_per_two_lights_and_keeps_it_when_saved(tmp_path: Path) -> None:
+    assert [auto_train_freq(n) for n in (1, 2, 3, 4, 5, 6, 7, 8, 16, 21)] == [1, 1, 2, 2, 3, 3, 4, 4, 4, 4]
+    env = make_env("tiny", preset="resco")
+    try:
+        model = MADDPG(env, train_freq="auto", learning_starts=10, seed=0)
+        assert model.train_freq.frequency == 2  # tiny's 4 lights
+        model.learn(40)
+        assert model._n_updates == (40 - 10) // 2
+        model.save(tmp_path / "auto.zip")
+        assert MADDPG.load(tmp_path / "auto.zip", env=env).train_freq.frequency == 2
+    finally:
+        env.close()
 
 
 def test_a_short_training_on_tiny_with_the_default_beats_random_control_on_unseen_seeds(tmp_path: Path) -> None:

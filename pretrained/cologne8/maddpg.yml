@@ -15,9 +15,9 @@ command: sb3-maddpg train --scenario cologne8 --seed S --out DIR (S in 0, 1, 2),
   DIR/best_model.zip
 model_file: best_model.zip
 delay_mean:
-  0: 18.740029325513195
-  1: 17.68458455522972
-  2: 19.366608015640274
+  0: 18.326104594330403
+  1: 18.798484848484847
+  2: 18.763206256109484
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

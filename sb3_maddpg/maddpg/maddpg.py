@@ -32,6 +32,21 @@ from sb3_maddpg.maddpg.settings import ActorUpdate, CriticUpdate, Exploration, s
 SelfMADDPG = TypeVar("SelfMADDPG", bound="MADDPG")
 
 
+# train_freq="auto": a gradient step trains every agent's critic and actor on a batch, so its cost grows with
+# the agents; one step per LIGHTS_PER_STEP agents' worth of decisions keeps the learner's work per decision
+# about constant, and at least one step every MAX_AUTO_TRAIN_FREQ decisions (fewer was not measured).
+LIGHTS_PER_STEP, MAX_AUTO_TRAIN_FREQ = 2, 4
+
+
+def auto_train_freq(n_agents: int) -> int:
+    """The decisions between gradient steps that ``train_freq="auto"`` takes for ``n_agents`` agents:
+    1 for 1-2 agents, 2 for 3-4, 3 for 5-6, 4 from 7 on.
+
+    :param n_agents: the agents (traffic lights) the model controls
+    """
+    return min(MAX_AUTO_TRAIN_FREQ, -(-n_agents // LIGHTS_PER_STEP))
+
+
 class MADDPG(OffPolicyAlgorithm):
     """Multi-Agent DDPG with policy ensembles (Lowe et al. 2017; Li, Xu and Zhang, Algorithm 1 and eq. (5)-(7)).
 
@@ -66,7 +81,8 @@ class MADDPG(OffPolicyAlgorithm):
     :param batch_size: minibatch size B
     :param tau: soft update coefficient of the target networks
     :param gamma: discount factor
-    :param train_freq: update the model every ``train_freq`` steps (Table 1: every step), or ``(n, "episode")``
+    :param train_freq: update the model every ``train_freq`` steps (Table 1: every step), or ``(n, "episode")``,
+        or ``"auto"``: every :func:`auto_train_freq` steps, from the number of agents
     :param gradient_steps: gradient steps per update (-1: as many as env steps collected)
     :param n_sub_policies: K, the sub-policies per agent (1: plain MADDPG)
     :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
@@ -103,7 +119,7 @@ class MADDPG(OffPolicyAlgorithm):
         batch_size: int = 512,
         tau: float = 0.01,
         gamma: float = 0.95,
-        train_freq: int | tuple[int, str] = 1,
+        train_freq: int | tuple[int, str] | str = 1,
         gradient_steps: int = 1,
         n_sub_policies: int = 1,
         max_grad_norm: float | None = 1.0,
@@ -195,6 +211,12 @@ class MADDPG(OffPolicyAlgorithm):
         self._create_aliases()
         self.actor_batch_norm_stats = get_parameters_by_name(self.actor, ["running_"])
         self.actor_batch_norm_stats_target = get_parameters_by_name(self.actor_target, ["running_"])
+
+    def _convert_train_freq(self) -> None:
+        if isinstance(self.train_freq, str) and self.train_freq == "auto":
+            assert self.agent_layout is not None, "train_freq='auto' needs the env's agents"
+            self.train_freq = auto_train_freq(self.agent_layout.n_agents)  # type: ignore[assignment]
+        super()._convert_train_freq()
 
     def _env_layout(self) -> AgentLayout:
         """The env's agent layout, checked against a loaded model's (whose critics may read its saved neighbours)."""

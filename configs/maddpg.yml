@@ -81,34 +81,16 @@ sb3_maddpg/tiny-v0:
 
 sb3_maddpg/cologne8-v0:
   # RESCO's settings (10 s decisions, 3 s yellow) and the default's: 30 episodes of 360 decisions. The
-  # entry is here for rl-zoo3, which reads an entry alone; sb3-maddpg merges it over the default.
+  # entry is here for rl-zoo3, which reads an entry alone (and so trains Table 1's settings with its
+  # budget); sb3-maddpg merges it over the default.
   n_timesteps: 10800
   policy: MlpPolicy
 
 sb3_maddpg/grid4x4-v0:
-  # 100 episodes of 360 decisions (10 s). Random actions fall from 1 to 0 over 80% of the run and
-  # rollouts play the actors' argmax (the random actions explore). The 16 lights are alike and share
-  # one actor; each critic reads its neighbourhood and gives one value per own phase; the actors
-  # follow the exact gradient of their expected Q. From the second half on, every second episode's
-  # policy plays two held-out seeds; the run keeps the best as best_model.zip.
+  # The default's settings for 100 episodes of 360 decisions (10 s): the 16 alike lights share one
+  # actor, and a gradient step every 4 decisions (`train_freq: auto`). Here for rl-zoo3, as cologne8's.
   n_timesteps: 36000
   policy: MlpPolicy
-  learning_starts: 360
-  gamma: 0.99
-  exploration:
-    rollout_actions: greedy
-    fraction: 0.8
-    initial_eps: 1.0
-    final_eps: 0.0
-  critic_update: {loss: mse}
-  actor_update:
-    gradient: expected
-  train_freq: 1
-  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
-  validation:
-    seeds: [1000, 1001]
-    start: 18000
-    every: 720
 
 sb3_maddpg/paper-standin-v0:
   # Decisions every 10 s instead of the paper's 1 s (the paper's 4 s yellow and 5 s min green stay):

@@ -56,6 +56,13 @@ def test_a_local_ray_with_two_cpus_gives_the_serial_results(serial: Path, tmp_pa
         assert list(csv.DictReader(ours)) == [r for r in csv.DictReader(theirs) if r["seed"] == "0"]
 
 
+def test_a_local_rays_tasks_run_at_the_callers_priority() -> None:
+    """Ray starts workers at nice 15: beside other work a comparison's tasks would starve; its local Ray does not."""
+    pytest.importorskip("ray", reason="Ray is not installed (pip install 'sb3-maddpg[ray]'): --ray is not tested")
+    with pools.ray_pool(None, 1) as (pool, n):
+        assert n == 1 and pool.map(os.nice, [0]) == [os.nice(0)]
+
+
 def _children(pid: int) -> list[int]:
     """The processes whose parent is ``pid`` (from /proc)."""
     found = []

@@ -15,9 +15,9 @@ command: sb3-maddpg train --scenario grid4x4 --seed S --out DIR (S in 0, 1, 2), 
   DIR/best_model.zip
 model_file: best_model.zip
 delay_mean:
-  0: 32.62784114052953
-  1: 32.49880515953836
-  2: 32.326456211812626
+  0: 32.1326883910387
+  1: 31.828411405295316
+  2: 31.782539035980992
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

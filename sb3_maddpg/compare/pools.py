@@ -60,7 +60,15 @@ def ray_pool(address: str | None, jobs: int | None) -> Iterator[tuple[Any, int]]
             check_ray_address(address)
         try:
             if address is None:
-                ray.init(num_cpus=jobs, include_dashboard=False, logging_level="ERROR", log_to_driver=False)
+                # Ray starts its workers at nice 15; a comparison's tasks are the work, and on a busy machine
+                # they would get a sliver of its cores (a 17 s compare took 18 minutes beside 4 busy processes).
+                ray.init(
+                    num_cpus=jobs,
+                    include_dashboard=False,
+                    logging_level="ERROR",
+                    log_to_driver=False,
+                    _system_config={"worker_niceness": 0},
+                )
             else:
                 ray.init(address=address, logging_level="ERROR", log_to_driver=False)
         except (ConnectionError, RuntimeError, ValueError) as exc:

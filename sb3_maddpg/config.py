@@ -299,6 +299,11 @@ def check_values(hyperparams: Mapping[str, Any], algo_class: type, where: str) -
         problem = check(hyperparams[key]) if key in hyperparams else None
         if problem:
             raise ConfigError(f"{where}: {key} must be {problem}, got {hyperparams[key]!r}")
+    if hyperparams.get("train_freq") == "auto" and not getattr(algo_class, "accepts_auto_train_freq", False):
+        raise ConfigError(
+            f"{where}: train_freq 'auto' is MADDPG's (a step per two lights' decisions): give {algo_class.__name__} "
+            "a whole number >= 1"
+        )
     for group in SETTINGS_GROUPS:
         if group.group in hyperparams and group.group in allowed_keys(algo_class):
             try:

@@ -7,9 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from stable_baselines3 import DQN
 
 from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.common.agent_layout import AgentLayout
+from sb3_maddpg.common.checks import ConfigError
+from sb3_maddpg.config import check_values
 from sb3_maddpg.envs import make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.runner import evaluate
@@ -96,6 +99,8 @@ def test_train_freq_auto_takes_a_gradient_step_per_two_lights_and_keeps_it_when_
         assert MADDPG.load(tmp_path / "auto.zip", env=env).train_freq.frequency == 2
     finally:
         env.close()
+    with pytest.raises(ConfigError, match=r"train_freq 'auto' is MADDPG's .*give DQN a whole number"):
+        check_values({"train_freq": "auto"}, DQN, "idqn.yml [x]")
 
 
 def test_a_short_training_on_tiny_with_the_default_beats_random_control_on_unseen_seeds(tmp_path: Path) -> None:

@@ -11,8 +11,9 @@ scenario_settings:
   delta_time: 10
   yellow_time: 3
   min_green: 5
-command: sb3-maddpg train --scenario cologne8 --seed S --out DIR (S in 0, 1, 2), then
-  DIR/best_model.zip
+command: 'python benchmarks/untuned.py --scenarios cologne8 --seeds 0,1,2 --jobs 2
+  --out DIR: compare --config-key default, each training in a worker on one torch
+  thread, with the settings of `sb3-maddpg train --scenario cologne8`; then DIR/cologne8/models/maddpg/seedS/best_model.zip'
 model_file: best_model.zip
 delay_mean:
   0: 18.326104594330403

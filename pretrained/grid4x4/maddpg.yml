@@ -11,8 +11,10 @@ scenario_settings:
   delta_time: 10
   yellow_time: 3
   min_green: 5
-command: sb3-maddpg train --scenario grid4x4 --seed S --out DIR (S in 0, 1, 2), then
-  DIR/best_model.zip
+command: 'python benchmarks/untuned.py --scenarios grid4x4 --seeds 0,1,2 --jobs 2
+  --out DIR (36,000 decisions): compare --config-key default, each training in a worker
+  on one torch thread, with the settings of `sb3-maddpg train --scenario grid4x4`;
+  then DIR/grid4x4/models/maddpg/seedS/best_model.zip'
 model_file: best_model.zip
 delay_mean:
   0: 32.1326883910387

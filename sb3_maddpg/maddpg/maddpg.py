@@ -7,7 +7,7 @@ import io
 import pathlib
 import zipfile
 from collections.abc import Mapping
-from typing import Any, ClassVar, TypeVar
+from typing import Any, ClassVar, Literal, TypeVar
 
 import numpy as np
 import torch as th
@@ -82,7 +82,8 @@ class MADDPG(OffPolicyAlgorithm):
     :param tau: soft update coefficient of the target networks
     :param gamma: discount factor
     :param train_freq: update the model every ``train_freq`` steps (Table 1: every step), or ``(n, "episode")``,
-        or ``"auto"``: every :func:`auto_train_freq` steps, from the number of agents
+        or ``"auto"``: every :func:`auto_train_freq` steps, from the number of agents (a step counts every
+        env of a VecEnv: with ``n_envs`` simulations, one update per ``train_freq`` x ``n_envs`` decisions)
     :param gradient_steps: gradient steps per update (-1: as many as env steps collected)
     :param n_sub_policies: K, the sub-policies per agent (1: plain MADDPG)
     :param max_grad_norm: per-agent gradient-norm clipping value g_v (``None``: no clipping)
@@ -106,6 +107,7 @@ class MADDPG(OffPolicyAlgorithm):
     """
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": MlpPolicy}
+    accepts_auto_train_freq: ClassVar[bool] = True  # train_freq="auto" (the config check reads this)
     policy: MADDPGPolicy
     replay_buffer: MultiAgentReplayBuffer
 
@@ -119,7 +121,7 @@ class MADDPG(OffPolicyAlgorithm):
         batch_size: int = 512,
         tau: float = 0.01,
         gamma: float = 0.95,
-        train_freq: int | tuple[int, str] | str = 1,
+        train_freq: int | tuple[int, str] | Literal["auto"] = 1,
         gradient_steps: int = 1,
         n_sub_policies: int = 1,
         max_grad_norm: float | None = 1.0,
@@ -214,7 +216,8 @@ class MADDPG(OffPolicyAlgorithm):
 
     def _convert_train_freq(self) -> None:
         if isinstance(self.train_freq, str) and self.train_freq == "auto":
-            assert self.agent_layout is not None, "train_freq='auto' needs the env's agents"
+            if self.agent_layout is None:
+                raise ValueError("train_freq='auto' counts the env's agents: give MADDPG an env")
             self.train_freq = auto_train_freq(self.agent_layout.n_agents)  # type: ignore[assignment]
         super()._convert_train_freq()
 

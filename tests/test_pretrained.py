@@ -106,8 +106,7 @@ def test_unknown_pretrained_controllers(no_sumo_left):
 
 @pytest.mark.parametrize("scenario", sorted(pretrained_module.available()))
 def test_shipped_policies_reproduce_their_recorded_results(scenario, no_sumo_left):
-    """The shipped actors give the delay recorded when they were exported: the first seed is played (an
-    episode of ingolstadt21 takes some 15 s); every seed's file is there and names its seed."""
+    """The shipped actors give, seed by seed, the delays recorded when they were exported; every seed's file is there."""
     folder = pretrained_module.pretrained_dir() / scenario
     manifest = yaml.safe_load((folder / "maddpg.yml").read_text())
     assert sorted(manifest["delay_mean"]) == manifest["seeds"]
@@ -115,6 +114,6 @@ def test_shipped_policies_reproduce_their_recorded_results(scenario, no_sumo_lef
     recorded_with = manifest["versions"]["libsumo"]
     if importlib.metadata.version("libsumo") != recorded_with:
         pytest.skip(f"the delays were recorded with SUMO {recorded_with}; another SUMO simulates other traffic")
-    seed = manifest["seeds"][0]
-    result = evaluate("pretrained:maddpg", scenario, seed=seed)
-    assert result["delay_mean"] == pytest.approx(manifest["delay_mean"][seed], abs=1e-6)
+    for seed, recorded in manifest["delay_mean"].items():
+        result = evaluate("pretrained:maddpg", scenario, seed=int(seed))
+        assert result["delay_mean"] == pytest.approx(recorded, abs=1e-6)

@@ -215,7 +215,7 @@ class MADDPG(OffPolicyAlgorithm):
         self.actor_batch_norm_stats_target = get_parameters_by_name(self.actor_target, ["running_"])
 
     def _convert_train_freq(self) -> None:
-        if isinstance(self.train_freq, str) and self.train_freq == "auto":
+        if self.train_freq == "auto":
             if self.agent_layout is None:
                 raise ValueError("train_freq='auto' counts the env's agents: give MADDPG an env")
             self.train_freq = auto_train_freq(self.agent_layout.n_agents)  # type: ignore[assignment]

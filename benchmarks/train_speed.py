@@ -5,7 +5,9 @@ has one) for the same number of network decisions, one after the other in one ru
 ``sb3-maddpg train`` process with the package's own thread choice (no ``OMP_NUM_THREADS``). The
 script prints, per learner: the training's wall time per episode (validation apart), validation's
 seconds and share of the run (what it cost the training: saving snapshots and waiting), decisions per
-second, the whole run's wall time, and the ratio of MADDPG's whole run to IDQN's. MADDPG also trains
+second, the whole run's wall time, its torch threads, and the ratio of MADDPG's whole run to IDQN's.
+Before each run it waits for the load average to settle (``--settle``), so that each chooses its
+threads as on an idle machine rather than counting the run before it as other work. MADDPG also trains
 once without its entry's validation, so that what validation adds to the run, all told (its process
 competes for the cores), is measured too. The issue's targets: at most 2.0 on cologne8 and grid4x4;
 validation at most 10% of a run; cologne8's 30 episodes in 3 minutes; grid4x4's 100 in 25.
@@ -49,12 +51,23 @@ def without_validation(algo: str, scenario: str, out: Path) -> Path:
     :param out: where the copy goes
     """
     data = yaml.safe_load(default_config_file(algo).read_text())
-    for key in (scenario, f"sb3_maddpg/{scenario}-v0"):
+    for key in ("default", scenario, f"sb3_maddpg/{scenario}-v0"):  # an entry merges over the default's
         if isinstance(data.get(key), dict):
-            data[key].pop("validation", None)
+            data[key]["validation"] = None
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(yaml.safe_dump(data))
     return out
+
+
+def settle(limit: float) -> None:
+    """Wait until the 1-minute load average falls below half a core (at most ``limit`` seconds): the run
+    before leaves its load there, and a training's ``threads: auto`` counts it as other work.
+
+    :param limit: the most seconds to wait
+    """
+    deadline = time.monotonic() + limit
+    while os.getloadavg()[0] >= 0.5 and time.monotonic() < deadline:
+        time.sleep(5)
 
 
 def timed_training(algo: str, scenario: str, decisions: int, out: Path, config: Path | None = None) -> dict[str, float]:
@@ -76,7 +89,8 @@ def timed_training(algo: str, scenario: str, decisions: int, out: Path, config: 
     if done.returncode != 0:
         sys.exit(f"{algo} failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
     _, episodes = curve_totals(out)
-    return {"wall": wall, "validation": validation_seconds(out), "episodes": episodes}
+    threads = yaml.safe_load((out / "config.yml").read_text()).get("threads")
+    return {"wall": wall, "validation": validation_seconds(out), "episodes": episodes, "threads": threads}
 
 
 def main() -> None:
@@ -86,6 +100,9 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=30, help="every learner's budget in episodes (default 30)")
     parser.add_argument("--out", help="where the runs go (default: a temporary folder, removed after)")
     parser.add_argument("--no-plain", action="store_true", help="leave out MADDPG's run without validation")
+    parser.add_argument(
+        "--settle", type=float, default=240, help="most seconds to wait for the load to settle before each run (default 240)"
+    )
     args = parser.parse_args()
     algos = [a.strip() for a in args.algos.split(",") if a.strip()]
     decisions = args.episodes * episode_decisions(args.scenario)
@@ -94,20 +111,22 @@ def main() -> None:
         root.mkdir(parents=True, exist_ok=True)
         results = {}
         for algo in algos:
+            settle(args.settle)
             results[algo] = timed_training(algo, args.scenario, decisions, root / algo)
-            print(f"{algo}: {results[algo]['wall']:.1f} s", file=sys.stderr, flush=True)
+            print(f"{algo}: {results[algo]['wall']:.1f} s, {results[algo]['threads']} threads", file=sys.stderr, flush=True)
         plain = None
         if "maddpg" in algos and not args.no_plain:  # what validation adds, all told (its process competes for the cores)
             config = without_validation("maddpg", args.scenario, root / "maddpg-plain.yml")
+            settle(args.settle)
             plain = timed_training("maddpg", args.scenario, decisions, root / "maddpg-plain", config)
-            print(f"maddpg without validation: {plain['wall']:.1f} s", file=sys.stderr, flush=True)
+            print(f"maddpg without validation: {plain['wall']:.1f} s, {plain['threads']} threads", file=sys.stderr, flush=True)
     print(f"{args.scenario}: {args.episodes} episodes ({decisions} decisions) per learner, shipped configs, one after another")
-    print(f"{'learner':<8} {'train s/ep':>10} {'valid. s':>9} {'valid. %':>9} {'decisions/s':>12} {'run s':>8}")
+    print(f"{'learner':<8} {'train s/ep':>10} {'valid. s':>9} {'valid. %':>9} {'decisions/s':>12} {'run s':>8} {'threads':>8}")
     for algo, r in results.items():
         training = r["wall"] - r["validation"]
         print(
             f"{algo:<8} {training / max(r['episodes'], 1):>10.2f} {r['validation']:>9.1f} "
-            f"{100 * r['validation'] / r['wall']:>8.1f}% {decisions / training:>12.1f} {r['wall']:>8.1f}"
+            f"{100 * r['validation'] / r['wall']:>8.1f}% {decisions / training:>12.1f} {r['wall']:>8.1f} {r['threads']!s:>8}"
         )
     if plain is not None:
         added = results["maddpg"]["wall"] / plain["wall"] - 1

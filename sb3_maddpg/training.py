@@ -158,8 +158,12 @@ def train(
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
     n_envs = hyperparams.get("n_envs", 1)
-    # A resumed run keeps the thread count it started on (a count can change a result's last bits).
-    start.threads = apply_threads(start.threads if threads == "auto" and start.threads is not None else threads)
+    # A resumed run keeps the thread count it started on (a count can change a result's last bits). A new one
+    # leaves a core to its validations when they play beside it: torch's threads spin while one waits for its
+    # core (cologne8 on 2 cores, two threads: 2.3-2.9 s an episode, 9-10 s while a validation plays; one: 3.0-3.3 throughout).
+    beside = validation is not None and not inline_validation and on_validation is None
+    reserve = 1 if beside and validation.start <= start.n_timesteps else 0
+    start.threads = apply_threads(start.threads if threads == "auto" and start.threads is not None else threads, reserve)
     if announce is not None:
         done = f", from its checkpoint at {checkpoint.step} decisions" if checkpoint is not None else ""
         checks = f", validated on seeds {', '.join(map(str, validation.seeds))}" if validation is not None else ""
@@ -205,7 +209,9 @@ def train(
                     callbacks.append(RestoreRandomState(checkpoint.state))
                 if validation is not None:
                     given = (validation, out, net, start.settings, per_decision, verbose, announce)
-                    validator = ValidationCallback(*given, proceed=on_validation, inline=inline_validation)
+                    # the training's cores and the validations' own while the training waits for them
+                    cores = start.threads + reserve
+                    validator = ValidationCallback(*given, proceed=on_validation, inline=inline_validation, processes=cores)
                     callbacks.append(validator)
                 kept = f"its checkpoints from before are kept in {checkpoints}" if checkpoint_every else "no model was saved"
                 callbacks.append(StopOnDivergence(CHECK_EVERY * per_decision, kept))

@@ -16,9 +16,12 @@ lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy).
 compare --load-best`` evaluates the ``best_model.zip`` of the runs that have one.
 
 A validation saves the policy (a snapshot) and plays it in a fresh process of its own, through
-libsumo, while the training goes on; its row and ``best_model.zip`` are written once it has ended,
-in order. Where its result decides whether the training goes on (``sb3-maddpg tune``'s pruning) the
-training waits for it. With ``inline`` it plays in the training process instead, through traci
+libsumo, while the training goes on on the other cores (:func:`sb3_maddpg.training.train` leaves one
+core to its validations); its row and ``best_model.zip`` are written once it has ended, in order. A
+validation slower than the training's episodes does not hold the training back: the next snapshot
+waits its turn. When the training waits for its validations (at its end, before a checkpoint, and
+where a result decides whether the training goes on, ``sb3-maddpg tune``'s pruning), their seeds play
+on the training's cores too. With ``inline`` it plays in the training process instead, through traci
 while the training's own simulation holds this process's libsumo (about 3x slower per episode on
 cologne8). Either way a validation scores the same and leaves the training's random generators as
 they were, so a run with validation trains exactly as one without; a checkpoint, and the end of the
@@ -28,6 +31,7 @@ training, wait for the validations under way.
 from __future__ import annotations
 
 import csv
+import itertools
 import os
 import shutil
 import tempfile
@@ -80,7 +84,7 @@ def play_candidate(candidate: str, network: Network, seeds: Sequence[int], env_k
     results: list[Any] = []
     for seed in seeds:
         try:
-            result = runner.evaluate(candidate, network, seed=seed, env_kwargs=dict(env_kwargs), emissions=False)
+            result = runner.evaluate(candidate, network, seed=seed, env_kwargs=dict(env_kwargs), emissions=False, queues=False)
             results.append(float(result["delay_mean"]))
         except SimulationError as exc:
             results.append(str(exc))
@@ -93,13 +97,20 @@ def _play_in_worker(*args: Any) -> list[Any]:
     return play_candidate(*args)
 
 
+def _split(items: Sequence[int], parts: int) -> list[list[int]]:
+    """``items`` in ``parts`` consecutive runs whose lengths differ by one at most (the longer first)."""
+    size, extra = divmod(len(items), parts)
+    bounds = [i * size + min(i, extra) for i in range(parts + 1)]
+    return [list(items[a:b]) for a, b in itertools.pairwise(bounds)]
+
+
 @dataclass
 class _Pending:
-    """A validation playing in the background: its decisions, its snapshot's folder and its task."""
+    """A validation playing in the background: its decisions, its snapshot's folder and its tasks (its seeds in turn)."""
 
     decisions: int
     folder: Path
-    task: LocalResult
+    tasks: list[LocalResult]
     seconds: float  # what it cost the training so far (saving the snapshot)
 
 
@@ -127,6 +138,8 @@ class ValidationCallback(BaseCallback):
         each validation
     :param inline: play the validations in the training process (through traci beside the training's
         libsumo) instead of in a process of their own
+    :param processes: how many processes the validations may use while the training waits for them (at
+        its end, before a checkpoint, for ``proceed``); beside the training they play in one
     """
 
     def __init__(
@@ -140,10 +153,14 @@ class ValidationCallback(BaseCallback):
         announce: Callable[[str], None] | None = None,
         proceed: Callable[[int, float], bool] | None = None,
         inline: bool = False,
+        processes: int = 1,
     ) -> None:
         super().__init__(verbose)
+        if processes < 1:
+            raise ValueError(f"processes must be >= 1, got {processes}")
         self.proceed = proceed
         self.inline = inline
+        self.processes = processes
         self._pool: LocalPool | None = None
         self._pending: deque[_Pending] = deque()
         self.announce = announce if announce is not None else print if verbose else None
@@ -166,6 +183,9 @@ class ValidationCallback(BaseCallback):
         return self.model.num_timesteps // self.steps_per_decision
 
     def _init_callback(self) -> None:
+        due = self.settings.start * self.steps_per_decision <= self.model._total_timesteps  # a validation in the budget
+        if not self.inline and due:
+            self._background().start_server()  # its imports (2 s) beside the first episodes, not at the first validation
         rows = read_rows(self.csv_path)
         if rows:  # a resumed run
             delays = [float(row["delay_mean"]) for row in rows]
@@ -192,7 +212,6 @@ class ValidationCallback(BaseCallback):
     def validate(self) -> float | None:
         """Play the current policy on every validation seed, log it, keep it if it is the best; return its
         mean delay (None when it plays in the background: its row is written once it has ended)."""
-        self.wait()  # one snapshot at a time: a validation slower than the training's episodes holds it back
         start = time.monotonic()
         decisions = self._decisions()
         self._last, self._next = decisions, decisions + self.settings.every
@@ -206,7 +225,7 @@ class ValidationCallback(BaseCallback):
         except BaseException:
             shutil.rmtree(folder, ignore_errors=True)
             raise
-        self._submit(decisions, folder, time.monotonic() - start)
+        self._submit(decisions, folder, start)
         if self.proceed is None:
             return None  # the training goes on
         self.wait()
@@ -222,29 +241,46 @@ class ValidationCallback(BaseCallback):
         finally:
             set_random_state(self.model, generators)
 
-    def _submit(self, decisions: int, folder: Path, seconds: float) -> None:
+    def _background(self) -> LocalPool:
+        """The pool the validations play in beside the training (made at the first need)."""
         if self._pool is None:
-            self._pool = LocalPool(1, preload=("sb3_maddpg.evaluation.runner",))
+            # torch._dynamo: loading a model imports it (its optimizers do), 1.3 s of each process otherwise
+            self._pool = LocalPool(1, preload=("sb3_maddpg.evaluation.runner", "torch._dynamo"))
+        return self._pool
+
+    def _submit(self, decisions: int, folder: Path, start: float) -> None:
+        pool = self._background()
         kwargs = {**self.env_kwargs, "backend": "libsumo"}  # a process of its own
-        args = (str(folder / "model.zip"), self.network, self.settings.seeds, kwargs)
-        self._pending.append(_Pending(decisions, folder, self._pool.apply_async(_play_in_worker, args), seconds))
+        # The seeds in as many parts as may play at once when the training waits; beside it they play in turn.
+        parts = _split(self.settings.seeds, min(self.processes, len(self.settings.seeds)))
+        tasks = [pool.apply_async(_play_in_worker, (str(folder / "model.zip"), self.network, part, kwargs)) for part in parts]
+        self._pending.append(_Pending(decisions, folder, tasks, time.monotonic() - start))
 
     def _collect(self, wait: bool) -> None:
         """Write the rows of the background validations that have ended, in order (``wait``: of all of them)."""
-        while self._pending and (wait or self._pending[0].task.ready()):
+        while self._pending and (wait or all(task.ready() for task in self._pending[0].tasks)):
             pending, start = self._pending[0], time.monotonic()
-            try:
-                results = pending.task.get()
-            except WorkerDied as exc:  # its process was killed: the training goes on
-                results = [str(exc)] * len(self.settings.seeds)
-            except TaskFailed as exc:  # not SUMO (that is a result): a bug or bad files, as inline it would raise
-                raise RuntimeError(f"the validation at {pending.decisions} decisions failed: {exc}") from None
+            results: list[Any] = []
+            for task, part in zip(pending.tasks, _split(self.settings.seeds, len(pending.tasks)), strict=True):
+                try:
+                    results += task.get()
+                except WorkerDied as exc:  # its process was killed: the training goes on
+                    results += [str(exc)] * len(part)
+                except TaskFailed as exc:  # not SUMO (that is a result): a bug or bad files, as inline it would raise
+                    raise RuntimeError(f"the validation at {pending.decisions} decisions failed: {exc}") from None
             self._pending.popleft()  # only now: an interrupted wait leaves it for close() to remove
             self._record(pending.decisions, pending.folder, results, pending.seconds + time.monotonic() - start)
 
     def wait(self) -> None:
-        """Wait for the validations under way and write their rows (before a checkpoint, at the end)."""
-        self._collect(wait=True)
+        """Wait for the validations under way and write their rows (before a checkpoint, at the end), on
+        :attr:`processes` processes: the training's cores are free meanwhile."""
+        if self._pool is not None:
+            self._pool.processes = self.processes
+        try:
+            self._collect(wait=True)
+        finally:
+            if self._pool is not None:
+                self._pool.processes = 1  # beside the training again: one at a time
 
     def close(self) -> None:
         """Stop the validations under way (an interrupted training) and remove their snapshots."""

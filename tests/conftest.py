@@ -9,11 +9,13 @@ from __future__ import annotations
 import atexit
 import contextlib
 import gc
+import json
 import os
 import shutil
 import signal
 import subprocess
 import tempfile
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -262,3 +264,13 @@ def killed_at_the_second_checkpoint(monkeypatch: pytest.MonkeyPatch) -> Iterator
         patch.setattr(checkpoint, "save_checkpoint", save_once_then_stop)
         with pytest.raises(Interrupted):
             yield saved
+
+
+def play_slowly_in_worker(candidate: str, network: Any, seeds: list[int], env_kwargs: Any) -> list[float]:
+    """A validation worker's task that logs when it played which seeds into its run's ``parts.log`` and
+    scores each seed by its number (the snapshot lies in a folder of the run)."""
+    start = time.monotonic()
+    time.sleep(1.5)
+    with (Path(candidate).parent.parent / "parts.log").open("a") as log:
+        log.write(json.dumps({"seeds": seeds, "start": start, "end": time.monotonic()}) + "\n")
+    return [float(seed) for seed in seeds]

@@ -32,8 +32,11 @@ def test_free_threads_share_the_cores_that_other_work_leaves():
     assert free_threads(others=cores + 5.0) == 1
     assert free_threads(processes=cores, others=0.0) == 1
     assert free_threads(processes=2, others=0.0) == max(1, cores // 2)
+    assert free_threads(others=0.0, reserve=1) == max(1, cores - 1)  # a core for the run's validations
     with pytest.raises(ValueError, match="processes must be >= 1"):
         free_threads(processes=0)
+    with pytest.raises(ValueError, match="reserve must be >= 0"):
+        free_threads(reserve=-1)
 
 
 def test_omp_num_threads_wins_over_the_free_cores(monkeypatch, restore_threads):
@@ -105,3 +108,20 @@ def test_the_device_is_recorded_beside_the_hyperparameters(tmp_path):
     with pytest.raises(ValueError, match="threads must be 'auto', a whole number >= 1 or None, got 0"):
         train("maddpg", "tiny", tmp_path / "other", timesteps=40, threads=0, progress_bar=False)
     assert not (tmp_path / "other").exists()
+
+
+def test_a_run_leaves_a_core_to_the_validations_that_play_beside_it(tmp_path, restore_threads, monkeypatch):
+    """Torch's threads spin while one of them waits for its core: a training whose validation plays in a
+    process beside it takes one core less, unless the validation plays in it."""
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    monkeypatch.setattr(threads_module._WATCH, "others", lambda: 0.0)  # an idle machine
+    config = tmp_path / "maddpg.yml"
+    config.write_text("tiny:\n  validation: {seeds: [100], start: 30, every: 30}\n")
+    cores = usable_cores()
+
+    def threads(name: str, **kwargs) -> int:
+        train("maddpg", "tiny", tmp_path / name, config_file=config, timesteps=30, progress_bar=False, **kwargs)
+        return yaml.safe_load((tmp_path / name / "config.yml").read_text())["threads"]
+
+    assert threads("beside") == max(1, cores - 1)
+    assert threads("inline", inline_validation=True) == cores

@@ -5,7 +5,9 @@ from __future__ import annotations
 import csv
 import functools
 import json
+import os
 import shutil
+import time
 from pathlib import Path
 
 import pytest
@@ -272,3 +274,34 @@ def test_a_killed_validation_worker_scores_nan_and_a_failing_one_stops_the_train
     with pytest.raises(RuntimeError, match=f"the validation at {EPISODE} decisions failed: ValueError: a bug in the worker"):
         train("maddpg", "tiny", tmp_path / "failed", config_file=conf, timesteps=3 * EPISODE, progress_bar=False)
     assert not list((tmp_path / "failed").glob(".validation-*"))
+
+
+def test_a_training_that_waits_for_its_validation_plays_its_seeds_on_its_own_cores_too(tmp_path: Path, monkeypatch) -> None:
+    """Beside the training a validation's seeds play in turn, in one process; once the training waits for
+    them (its end here), on the cores it leaves free as well: the two halves of the final validation overlap,
+    and its row puts every seed's score in its place."""
+    import conftest
+
+    from sb3_maddpg import validation
+
+    seeds = [100, 101, 102, 103]
+    conf = config_file(tmp_path, "validated", validation={"seeds": seeds, "start": 2 * EPISODE, "every": 100 * EPISODE})
+    monkeypatch.setattr(validation, "_play_in_worker", conftest.play_slowly_in_worker)
+    with torch_on_one_thread():  # one thread for torch and one core for the validation: two processes at the end
+        train("maddpg", "tiny", tmp_path / "run", config_file=conf, timesteps=2 * EPISODE, progress_bar=False)
+    logged = (tmp_path / "run" / "parts.log").read_text().splitlines()
+    parts = sorted((json.loads(line) for line in logged), key=lambda part: part["seeds"])
+    assert [part["seeds"] for part in parts] == [[100, 101], [102, 103]]
+    assert parts[1]["start"] < parts[0]["end"]  # at once
+    (row,) = rows(tmp_path / "run" / "validation.csv")
+    assert [float(row[f"delay_{seed}"]) for seed in seeds] == seeds and float(row["delay_mean"]) == 101.5
+
+
+def test_a_task_queued_behind_another_waits_for_its_turn() -> None:
+    pool = LocalPool(1)
+    first, second = pool.apply_async(time.sleep, (1.0,)), pool.apply_async(os.getpid)
+    try:
+        assert not second.started
+        assert second.get(timeout=60) > 0 and first.ready()  # get() waited through the task before it
+    finally:
+        pool.terminate()

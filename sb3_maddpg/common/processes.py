@@ -11,11 +11,14 @@ simulation with it).
 from __future__ import annotations
 
 import multiprocessing
+import multiprocessing.connection
+import multiprocessing.forkserver
 import os
 import pickle
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable
 from multiprocessing.connection import Connection
 from typing import Any
@@ -127,13 +130,14 @@ class LocalResult:
     def get(self, timeout: float | None = None) -> Any:
         """The task's value; raises :class:`TaskFailed` or :class:`WorkerDied`, or TimeoutError if not ready.
 
-        :param timeout: seconds to wait (None: until it ends)
+        :param timeout: seconds to wait (None: until it ends, the tasks queued before it first)
         """
-        if not self.ready():
-            if self._conn is not None:
-                self._conn.poll(timeout)
-            if not self.ready():
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while not self.ready():
+            left = None if deadline is None else deadline - time.monotonic()
+            if left is not None and left <= 0:
                 raise TimeoutError
+            self._pool.wait_any(left)
         status, value = self._reply
         if status == "ok":
             return value
@@ -169,6 +173,12 @@ class LocalPool:
         self._waiting: list[LocalResult] = []
         self._running: list[LocalResult] = []
 
+    def start_server(self) -> None:
+        """Start the fork server now, so that it imports the preloaded modules beside this process's work
+        instead of holding back the first task (nothing to do without a fork server)."""
+        if self.context.get_start_method() == "forkserver":
+            multiprocessing.forkserver.ensure_running()
+
     def apply_async(self, func: Callable[..., Any], args: tuple[Any, ...] = ()) -> LocalResult:
         """Queue ``func(*args)``; it starts once fewer than ``processes`` tasks run.
 
@@ -181,10 +191,22 @@ class LocalPool:
         return result
 
     def _pump(self) -> None:
+        for result in list(self._running):  # the ended ones free their places
+            result._collect()
         while self._waiting and len(self._running) < self.processes:
             result = self._waiting.pop(0)
             result._start()
             self._running.append(result)
+
+    def wait_any(self, timeout: float | None = None) -> None:
+        """Wait until a running task ends (its reply, or its process's end), or ``timeout`` seconds.
+
+        :param timeout: seconds (None: no limit)
+        """
+        self._pump()
+        conns = [result._conn for result in self._running if result._conn is not None]
+        if conns:
+            multiprocessing.connection.wait(conns, timeout)
 
     def _finished(self, result: LocalResult) -> None:
         if result in self._running:

@@ -117,6 +117,7 @@ def evaluate(
     env_kwargs: dict[str, Any] | None = None,
     per_light: bool = False,
     emissions: bool = True,
+    queues: bool = True,
     video: str | Path | None = None,
     video_every: int | None = None,
 ) -> dict[str, Any]:
@@ -137,6 +138,8 @@ def evaluate(
         (:mod:`sb3_maddpg.evaluation.per_light`)
     :param emissions: run SUMO's emission device for the CO2, fuel and NOx metrics (off: slightly faster
         episodes without those keys, what model selection during training uses)
+    :param queues: record the queues every simulation second for ``queue_mean`` and the series' queues
+        (off: quicker episodes whose queues are NaN, what model selection during training uses)
     :param video: record the episode into this ``.mp4`` or ``.gif`` file (the network drawn from its geometry)
     :param video_every: simulation seconds between the video's frames (None: one per decision)
     """
@@ -163,7 +166,7 @@ def evaluate(
         if video_path is not None:
             kwargs["render_mode"] = "rgb_array"
         label = controller if isinstance(controller, str) else type(controller).__name__
-        env = make_env(network, record_queues=True, **kwargs)
+        env = make_env(network, record_queues=queues, **kwargs)
         try:
             policy = _build_controller(controller, env, seed, network.scenario)
             traffic = env.parallel_env

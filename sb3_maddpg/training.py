@@ -10,6 +10,7 @@ trains with ``checkpoint_every``, resumable checkpoints under ``checkpoint/`` (s
 
 from __future__ import annotations
 
+import os
 import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -117,8 +118,9 @@ def train(
     :param on_validation: with a ``validation`` entry, called after each validation with the network
         decisions so far and the mean delay; False ends the training there (its model is saved as a
         finished run's): how ``sb3-maddpg tune`` prunes a trial
-    :param threads: torch's intra-op threads: ``"auto"``, the cores other work leaves free when the run starts
-        (:mod:`sb3_maddpg.common.threads`; ``OMP_NUM_THREADS`` wins), a count, or None to leave torch's setting
+    :param threads: torch's intra-op threads: ``"auto"``, the cores other work leaves free when the run starts, one
+        less when its validations play beside it (:mod:`sb3_maddpg.common.threads`; ``OMP_NUM_THREADS`` wins), a
+        count, or None to leave torch's setting
         as it is. The count is recorded in ``config.yml``; a resumed run takes it again unless given one
     :param device: where the networks live: ``cpu``, ``cuda``, ``cuda:N`` or ``auto`` (CUDA when there is one),
         recorded in ``config.yml`` beside the hyperparameters (a resources setting: compare's found runs are
@@ -161,8 +163,10 @@ def train(
     # A resumed run keeps the thread count it started on (a count can change a result's last bits). A new one
     # leaves a core to its validations when they play beside it: torch's threads spin while one waits for its
     # core (cologne8 on 2 cores, two threads: 2.3-2.9 s an episode, 9-10 s while a validation plays; one: 3.0-3.3 throughout).
+    # A count given (--threads, OMP_NUM_THREADS: a worker's share) is the run's whole share of the cores.
     beside = validation is not None and not inline_validation and on_validation is None
-    reserve = 1 if beside and validation.start <= start.n_timesteps else 0
+    chosen = threads == "auto" and not os.environ.get("OMP_NUM_THREADS", "").strip()
+    reserve = 1 if beside and chosen and validation.start <= start.n_timesteps else 0
     start.threads = apply_threads(start.threads if threads == "auto" and start.threads is not None else threads, reserve)
     if announce is not None:
         done = f", from its checkpoint at {checkpoint.step} decisions" if checkpoint is not None else ""

@@ -16,16 +16,17 @@ lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy).
 compare --load-best`` evaluates the ``best_model.zip`` of the runs that have one.
 
 A validation saves the policy (a snapshot) and plays it in a fresh process of its own, through
-libsumo, while the training goes on on the other cores (:func:`sb3_maddpg.training.train` leaves one
-core to its validations); its row and ``best_model.zip`` are written once it has ended, in order. A
+libsumo, while the training goes on (:func:`sb3_maddpg.training.train`'s ``threads="auto"`` leaves
+the validations a core); its row and ``best_model.zip`` are written once it has ended, in order. A
 validation slower than the training's episodes does not hold the training back: the next snapshot
-waits its turn. When the training waits for its validations (at its end, before a checkpoint, and
-where a result decides whether the training goes on, ``sb3-maddpg tune``'s pruning), their seeds play
-on the training's cores too. With ``inline`` it plays in the training process instead, through traci
-while the training's own simulation holds this process's libsumo (about 3x slower per episode on
-cologne8). Either way a validation scores the same and leaves the training's random generators as
-they were, so a run with validation trains exactly as one without; a checkpoint, and the end of the
-training, wait for the validations under way.
+waits its turn (the one after that waits for the first to end). When the training waits for its
+validations (at its end, before a checkpoint, and where a result decides whether the training goes
+on, ``sb3-maddpg tune``'s pruning), their seeds play on the training's cores too. With ``inline`` it
+plays in the training process instead, through traci while the training's own simulation holds this
+process's libsumo (about 3x slower per episode on cologne8). Either way a validation scores the same
+and leaves the training's random generators as they were, so a run with validation trains exactly as
+one without on the same thread count; a checkpoint, and the end of the training, wait for the
+validations under way.
 """
 
 from __future__ import annotations
@@ -58,6 +59,7 @@ from sb3_maddpg.evaluation import runner
 from sb3_maddpg.run_folder import VALIDATION_TEMP
 
 BEST_MODEL = "best_model.zip"
+QUEUED = 2  # background validations under way at most (one playing, the next waiting its turn)
 CSV = "validation.csv"
 FILES = (CSV, BEST_MODEL)  # what a run keeps in its checkpoints
 
@@ -213,6 +215,7 @@ class ValidationCallback(BaseCallback):
         """Play the current policy on every validation seed, log it, keep it if it is the best; return its
         mean delay (None when it plays in the background: its row is written once it has ended)."""
         start = time.monotonic()
+        self.wait(keep=QUEUED - 1)  # validations that fall further behind the training hold it back
         decisions = self._decisions()
         self._last, self._next = decisions, decisions + self.settings.every
         # Saved beside a copy of config.yml, the candidate loads as `evaluate` loads any trained model.
@@ -222,10 +225,10 @@ class ValidationCallback(BaseCallback):
             shutil.copyfile(self.out_dir / "config.yml", folder / "config.yml")
             if self.inline:
                 return self._record(decisions, folder, self._play_here(folder), time.monotonic() - start)
+            self._submit(decisions, folder, start)
         except BaseException:
             shutil.rmtree(folder, ignore_errors=True)
             raise
-        self._submit(decisions, folder, start)
         if self.proceed is None:
             return None  # the training goes on
         self.wait()
@@ -252,13 +255,14 @@ class ValidationCallback(BaseCallback):
         pool = self._background()
         kwargs = {**self.env_kwargs, "backend": "libsumo"}  # a process of its own
         # The seeds in as many parts as may play at once when the training waits; beside it they play in turn.
-        parts = _split(self.settings.seeds, min(self.processes, len(self.settings.seeds)))
+        parts = _split(self.settings.seeds, max(1, min(self.processes, len(self.settings.seeds))))
         tasks = [pool.apply_async(_play_in_worker, (str(folder / "model.zip"), self.network, part, kwargs)) for part in parts]
         self._pending.append(_Pending(decisions, folder, tasks, time.monotonic() - start))
 
-    def _collect(self, wait: bool) -> None:
-        """Write the rows of the background validations that have ended, in order (``wait``: of all of them)."""
-        while self._pending and (wait or all(task.ready() for task in self._pending[0].tasks)):
+    def _collect(self, wait: bool, keep: int = 0) -> None:
+        """Write the rows of the background validations that have ended, in order (``wait``: of all of them
+        but the last ``keep``)."""
+        while self._pending and ((wait and len(self._pending) > keep) or all(task.ready() for task in self._pending[0].tasks)):
             pending, start = self._pending[0], time.monotonic()
             results: list[Any] = []
             for task, part in zip(pending.tasks, _split(self.settings.seeds, len(pending.tasks)), strict=True):
@@ -271,13 +275,18 @@ class ValidationCallback(BaseCallback):
             self._pending.popleft()  # only now: an interrupted wait leaves it for close() to remove
             self._record(pending.decisions, pending.folder, results, pending.seconds + time.monotonic() - start)
 
-    def wait(self) -> None:
+    def wait(self, keep: int = 0) -> None:
         """Wait for the validations under way and write their rows (before a checkpoint, at the end), on
-        :attr:`processes` processes: the training's cores are free meanwhile."""
+        :attr:`processes` processes: the training's cores are free meanwhile.
+
+        :param keep: leave this many of the latest ones under way
+        """
+        if len(self._pending) <= keep:
+            return
         if self._pool is not None:
             self._pool.processes = self.processes
         try:
-            self._collect(wait=True)
+            self._collect(wait=True, keep=keep)
         finally:
             if self._pool is not None:
                 self._pool.processes = 1  # beside the training again: one at a time

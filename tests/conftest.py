@@ -270,7 +270,15 @@ def play_slowly_in_worker(candidate: str, network: Any, seeds: list[int], env_kw
     """A validation worker's task that logs when it played which seeds into its run's ``parts.log`` and
     scores each seed by its number (the snapshot lies in a folder of the run)."""
     start = time.monotonic()
-    time.sleep(1.5)
+    time.sleep(3.0)
     with (Path(candidate).parent.parent / "parts.log").open("a") as log:
         log.write(json.dumps({"seeds": seeds, "start": start, "end": time.monotonic()}) + "\n")
+    return [float(seed) for seed in seeds]
+
+
+def die_for_seed_102_in_worker(candidate: str, network: Any, seeds: list[int], env_kwargs: Any) -> list[float]:
+    """A validation worker's task that kills its own process for the part with seed 102, and scores the others' seeds
+    by their number."""
+    if 102 in seeds:
+        os.kill(os.getpid(), 9)
     return [float(seed) for seed in seeds]

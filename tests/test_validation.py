@@ -8,7 +8,9 @@ import json
 import os
 import shutil
 import time
+from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 import torch as th
@@ -276,25 +278,77 @@ def test_a_killed_validation_worker_scores_nan_and_a_failing_one_stops_the_train
     assert not list((tmp_path / "failed").glob(".validation-*"))
 
 
+@pytest.fixture
+def auto_threads_on_an_idle_machine(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
+    """``threads="auto"`` as on an idle machine: a training that validates beside itself takes a core less."""
+    from sb3_maddpg.common import threads as threads_module
+
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    monkeypatch.setattr(threads_module._WATCH, "others", lambda: 0.0)
+    threads = th.get_num_threads()
+    yield
+    th.set_num_threads(threads)
+
+
+def four_seed_run(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, worker: Callable[..., Any], every: int, episodes: int
+) -> Path:
+    """A tiny training validated on four seeds by a stand-in for the validation worker (a function of conftest)."""
+    from sb3_maddpg import validation
+
+    settings = {"seeds": [100, 101, 102, 103], "start": EPISODE, "every": every}
+    conf = config_file(tmp_path, "validated", validation=settings)
+    monkeypatch.setattr(validation, "_play_in_worker", worker)
+    train("maddpg", "tiny", tmp_path / "run", config_file=conf, timesteps=episodes * EPISODE, progress_bar=False)
+    return tmp_path / "run"
+
+
+@pytest.mark.usefixtures("auto_threads_on_an_idle_machine")
 def test_a_training_that_waits_for_its_validation_plays_its_seeds_on_its_own_cores_too(tmp_path: Path, monkeypatch) -> None:
     """Beside the training a validation's seeds play in turn, in one process; once the training waits for
     them (its end here), on the cores it leaves free as well: the two halves of the final validation overlap,
     and its row puts every seed's score in its place."""
     import conftest
 
-    from sb3_maddpg import validation
-
-    seeds = [100, 101, 102, 103]
-    conf = config_file(tmp_path, "validated", validation={"seeds": seeds, "start": 2 * EPISODE, "every": 100 * EPISODE})
-    monkeypatch.setattr(validation, "_play_in_worker", conftest.play_slowly_in_worker)
-    with torch_on_one_thread():  # one thread for torch and one core for the validation: two processes at the end
-        train("maddpg", "tiny", tmp_path / "run", config_file=conf, timesteps=2 * EPISODE, progress_bar=False)
-    logged = (tmp_path / "run" / "parts.log").read_text().splitlines()
-    parts = sorted((json.loads(line) for line in logged), key=lambda part: part["seeds"])
+    run = four_seed_run(tmp_path, monkeypatch, conftest.play_slowly_in_worker, every=100 * EPISODE, episodes=1)
+    parts = sorted((json.loads(line) for line in (run / "parts.log").read_text().splitlines()), key=lambda p: p["seeds"])
     assert [part["seeds"] for part in parts] == [[100, 101], [102, 103]]
     assert parts[1]["start"] < parts[0]["end"]  # at once
-    (row,) = rows(tmp_path / "run" / "validation.csv")
-    assert [float(row[f"delay_{seed}"]) for seed in seeds] == seeds and float(row["delay_mean"]) == 101.5
+    (row,) = rows(run / "validation.csv")
+    assert [float(row[f"delay_{seed}"]) for seed in (100, 101, 102, 103)] == [100, 101, 102, 103]
+    assert float(row["delay_mean"]) == 101.5
+
+
+@pytest.mark.usefixtures("auto_threads_on_an_idle_machine")
+def test_a_killed_part_of_a_validation_scores_its_own_seeds_nan(tmp_path: Path, monkeypatch) -> None:
+    import conftest
+
+    with pytest.warns(SimulationWarning) as warned:
+        run = four_seed_run(tmp_path, monkeypatch, conftest.die_for_seed_102_in_worker, every=100 * EPISODE, episodes=1)
+    for seed in (102, 103):
+        assert any(f"on seed {seed} failed, scored NaN: its worker process" in str(w.message) for w in warned), seed
+    (row,) = rows(run / "validation.csv")
+    assert [row[f"delay_{seed}"] for seed in (100, 101, 102, 103)] == ["100.0", "101.0", "nan", "nan"]
+
+
+@pytest.mark.usefixtures("auto_threads_on_an_idle_machine")
+def test_validations_that_fall_behind_hold_the_training_back_at_the_second(tmp_path: Path, monkeypatch) -> None:
+    """One validation plays and the next waits its turn; the one after that waits for the first to end."""
+    import conftest
+
+    from sb3_maddpg import validation
+
+    queued: list[int] = []
+    submit = validation.ValidationCallback._submit
+
+    def counted(self: validation.ValidationCallback, *args: Any) -> None:
+        queued.append(len(self._pending))
+        submit(self, *args)
+
+    monkeypatch.setattr(validation.ValidationCallback, "_submit", counted)
+    run = four_seed_run(tmp_path, monkeypatch, conftest.play_slowly_in_worker, every=EPISODE, episodes=4)
+    assert len(queued) == 4 and max(queued) == validation.QUEUED - 1  # each slower than an episode
+    assert [int(r["timesteps"]) for r in rows(run / "validation.csv")] == [30, 60, 90, 120]
 
 
 def test_a_task_queued_behind_another_waits_for_its_turn() -> None:

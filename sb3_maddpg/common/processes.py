@@ -195,7 +195,11 @@ class LocalPool:
             result._collect()
         while self._waiting and len(self._running) < self.processes:
             result = self._waiting.pop(0)
-            result._start()
+            try:
+                result._start()
+            except Exception as exc:  # e.g. arguments that do not pickle: that task fails, the others go on
+                result._reply = ("error", f"its process could not start: {type(exc).__name__}: {exc}"[:1000])
+                continue
             self._running.append(result)
 
     def wait_any(self, timeout: float | None = None) -> None:
@@ -204,9 +208,10 @@ class LocalPool:
         :param timeout: seconds (None: no limit)
         """
         self._pump()
-        conns = [result._conn for result in self._running if result._conn is not None]
-        if conns:
-            multiprocessing.connection.wait(conns, timeout)
+        # The pipe (a reply, or EOF once no process holds its other end) and the process itself (its end).
+        ends = [end for r in self._running if r._conn is not None for end in (r._conn, r._process.sentinel)]
+        if ends:
+            multiprocessing.connection.wait(ends, timeout)
 
     def _finished(self, result: LocalResult) -> None:
         if result in self._running:
@@ -214,7 +219,17 @@ class LocalPool:
 
     def terminate(self) -> None:
         """Stop every running task (each cleans up as after Ctrl-C) and drop the waiting ones."""
+        for result in self._waiting:
+            result._reply = ("died", "the pool was stopped before the task started")
         self._waiting.clear()
-        for result in list(self._running):
-            result.stop()
+        # All asked at once (SIGTERM, a cleanup as after Ctrl-C), then each given what is left of the wait.
+        alive = [result._process for result in self._running if result._process.is_alive()]
+        for process in alive:
+            process.terminate()
+        deadline = time.monotonic() + _STOP_WAIT_S
+        for process in alive:
+            process.join(max(0.0, deadline - time.monotonic()))
+            if process.is_alive():
+                process.kill()
+                process.join()
         self._running.clear()

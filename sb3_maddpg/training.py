@@ -10,7 +10,6 @@ trains with ``checkpoint_every``, resumable checkpoints under ``checkpoint/`` (s
 
 from __future__ import annotations
 
-import os
 import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -30,7 +29,7 @@ from sb3_maddpg.checkpoint import (
     latest_checkpoint,
 )
 from sb3_maddpg.common.checks import check_seed, device_problem
-from sb3_maddpg.common.threads import apply_threads, check_threads
+from sb3_maddpg.common.threads import apply_threads, check_threads, given_threads
 from sb3_maddpg.common.utils import copy_atomic, write_atomic
 from sb3_maddpg.divergence import CHECK_EVERY, StopOnDivergence, check_finite
 from sb3_maddpg.envs.network import Network
@@ -165,7 +164,7 @@ def train(
     # core (cologne8 on 2 cores, two threads: 2.3-2.9 s an episode, 9-10 s while a validation plays; one: 3.0-3.3 throughout).
     # A count given (--threads, OMP_NUM_THREADS: a worker's share) is the run's whole share of the cores.
     beside = validation is not None and not inline_validation and on_validation is None
-    chosen = threads == "auto" and not os.environ.get("OMP_NUM_THREADS", "").strip()
+    chosen = threads == "auto" and given_threads() is None
     reserve = 1 if beside and chosen and validation.start <= start.n_timesteps else 0
     start.threads = apply_threads(start.threads if threads == "auto" and start.threads is not None else threads, reserve)
     if announce is not None:

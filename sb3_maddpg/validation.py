@@ -108,10 +108,11 @@ def _split(items: Sequence[int], parts: int) -> list[list[int]]:
 
 @dataclass
 class _Pending:
-    """A validation playing in the background: its decisions, its snapshot's folder and its tasks (its seeds in turn)."""
+    """A validation playing in the background: its decisions, its snapshot's folder, and its seeds in parts, each a task."""
 
     decisions: int
     folder: Path
+    parts: list[list[int]]
     tasks: list[LocalResult]
     seconds: float  # what it cost the training so far (saving the snapshot)
 
@@ -257,7 +258,7 @@ class ValidationCallback(BaseCallback):
         # The seeds in as many parts as may play at once when the training waits; beside it they play in turn.
         parts = _split(self.settings.seeds, max(1, min(self.processes, len(self.settings.seeds))))
         tasks = [pool.apply_async(_play_in_worker, (str(folder / "model.zip"), self.network, part, kwargs)) for part in parts]
-        self._pending.append(_Pending(decisions, folder, tasks, time.monotonic() - start))
+        self._pending.append(_Pending(decisions, folder, parts, tasks, time.monotonic() - start))
 
     def _collect(self, wait: bool, keep: int = 0) -> None:
         """Write the rows of the background validations that have ended, in order (``wait``: of all of them
@@ -265,7 +266,7 @@ class ValidationCallback(BaseCallback):
         while self._pending and ((wait and len(self._pending) > keep) or all(task.ready() for task in self._pending[0].tasks)):
             pending, start = self._pending[0], time.monotonic()
             results: list[Any] = []
-            for task, part in zip(pending.tasks, _split(self.settings.seeds, len(pending.tasks)), strict=True):
+            for task, part in zip(pending.tasks, pending.parts, strict=True):
                 try:
                     results += task.get()
                 except WorkerDied as exc:  # its process was killed: the training goes on

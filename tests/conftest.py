@@ -237,6 +237,18 @@ def fail_in_worker(*args: Any) -> None:
 
 
 @pytest.fixture
+def auto_threads_on_an_idle_machine(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
+    """``threads="auto"`` as on an idle machine (no ``OMP_NUM_THREADS``, no other load); torch's count restored after."""
+    from sb3_maddpg.common import threads as threads_module
+
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    monkeypatch.setattr(threads_module._WATCH, "others", lambda: 0.0)
+    threads = th.get_num_threads()
+    yield
+    th.set_num_threads(threads)
+
+
+@pytest.fixture
 def one_thread() -> Iterator[None]:
     """:func:`torch_on_one_thread` for a test."""
     with torch_on_one_thread():

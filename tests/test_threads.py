@@ -110,11 +110,10 @@ def test_the_device_is_recorded_beside_the_hyperparameters(tmp_path):
     assert not (tmp_path / "other").exists()
 
 
-def test_a_run_leaves_a_core_to_the_validations_that_play_beside_it(tmp_path, restore_threads, monkeypatch):
+@pytest.mark.usefixtures("auto_threads_on_an_idle_machine")
+def test_a_run_leaves_a_core_to_the_validations_that_play_beside_it(tmp_path):
     """Torch's threads spin while one of them waits for its core: a training whose validation plays in a
     process beside it takes one core less, unless the validation plays in it."""
-    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
-    monkeypatch.setattr(threads_module._WATCH, "others", lambda: 0.0)  # an idle machine
     config = tmp_path / "maddpg.yml"
     config.write_text("tiny:\n  validation: {seeds: [100], start: 30, every: 30}\n")
     cores = usable_cores()

@@ -8,7 +8,7 @@ import json
 import os
 import shutil
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -276,18 +276,6 @@ def test_a_killed_validation_worker_scores_nan_and_a_failing_one_stops_the_train
     with pytest.raises(RuntimeError, match=f"the validation at {EPISODE} decisions failed: ValueError: a bug in the worker"):
         train("maddpg", "tiny", tmp_path / "failed", config_file=conf, timesteps=3 * EPISODE, progress_bar=False)
     assert not list((tmp_path / "failed").glob(".validation-*"))
-
-
-@pytest.fixture
-def auto_threads_on_an_idle_machine(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
-    """``threads="auto"`` as on an idle machine: a training that validates beside itself takes a core less."""
-    from sb3_maddpg.common import threads as threads_module
-
-    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
-    monkeypatch.setattr(threads_module._WATCH, "others", lambda: 0.0)
-    threads = th.get_num_threads()
-    yield
-    th.set_num_threads(threads)
 
 
 def four_seed_run(

@@ -143,15 +143,6 @@ class LocalResult:
             return value
         raise (TaskFailed if status == "error" else WorkerDied)(value)
 
-    def stop(self) -> None:
-        """End its process: SIGTERM (a cleanup as after Ctrl-C), then SIGKILL if it lingers."""
-        if self._process is not None and self._process.is_alive():
-            self._process.terminate()
-            self._process.join(_STOP_WAIT_S)
-            if self._process.is_alive():
-                self._process.kill()
-                self._process.join()
-
 
 class LocalPool:
     """At most ``processes`` tasks at a time, each in a fresh process (as ``multiprocessing.Pool`` with

@@ -90,6 +90,12 @@ def free_threads(processes: int = 1, others: float | None = None, reserve: int =
     return max(1, int(free + 0.5) // processes)
 
 
+def given_threads() -> int | None:
+    """The count ``OMP_NUM_THREADS`` pins (a whole number >= 1), or None."""
+    given = os.environ.get("OMP_NUM_THREADS", "").strip()
+    return int(given) if given.isdigit() and int(given) > 0 else None
+
+
 def use_free_cores(processes: int = 1, threads: int | None = None, reserve: int = 0) -> int:
     """Set torch's intra-op threads to ``threads``, or to :func:`free_threads` unless ``OMP_NUM_THREADS``
     says otherwise; return the count set.
@@ -101,8 +107,8 @@ def use_free_cores(processes: int = 1, threads: int | None = None, reserve: int 
     import torch
 
     if threads is None:
-        given = os.environ.get("OMP_NUM_THREADS", "").strip()
-        threads = int(given) if given.isdigit() and int(given) > 0 else free_threads(processes, reserve=reserve)
+        given = given_threads()
+        threads = given if given is not None else free_threads(processes, reserve=reserve)
     if threads < 1:
         raise ValueError(f"threads must be >= 1, got {threads}")
     if torch.get_num_threads() != threads:

@@ -2,10 +2,11 @@
 
 The update of grid4x4's entry (16 lights, neighbourhood critics with an own-action head, one shared
 actor, the exact expected gradient) and of cologne8's (8 lights, separate actors) at batch 512, on a
-replay buffer filled by playing the network. ``before`` is the same model with the three faster
-paths turned off: critics that multiply the whole joint input under a mask (instead of only what
-they read), a shared layer copied once per agent (instead of one matmul over all agents), and Adam
-without its fused kernel. Both start from the same weights and draw the same batches; the script
+replay buffer filled by playing the network. ``before`` is the same model with the faster paths
+turned off: critics that multiply the whole joint input under a mask (instead of only what they
+read), stacked layers that copy a shared network's weights once per agent and add their bias in a
+pass of its own (instead of a view of the weights and the bias inside the matmul), and Adam without
+its fused kernel. Both start from the same weights and draw the same batches; the script
 prints the milliseconds per update for each thread count, the speed-up, and the largest difference
 between the two models' critic gradients in one update from the same weights and batch, relative to
 the largest gradient (``tests/test_maddpg_update.py`` holds the updates to the reference within 1e-5).

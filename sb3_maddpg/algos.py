@@ -38,12 +38,15 @@ class AlgoSpec:
         (:func:`sb3_maddpg.training_env.make_training_venv`)
     :param load_predictor: ``(model_path, joint_env) -> predictor`` whose ``predict`` gives one phase per
         agent for a joint observation; None: ``load_class().load`` on ``wrap_env(joint_env)``
+    :param any_thread_count: its update gives the same bits on any torch thread count (a test says so), so
+        that a training may change its count as it goes (one thread less while a validation plays beside it)
     """
 
     load_class: Callable[[], type[BaseAlgorithm]]
     wrap_env: Callable[[gym.Env], gym.Env] = _same_env
     own_vec_env: Callable[[Network, dict[str, Any], int, int], VecEnv] | None = None
     load_predictor: Callable[[Path, gym.Env], Any] | None = None
+    any_thread_count: bool = False
 
     def predictor(self, path: Path, env: gym.Env) -> Any:
         """A trained model of this algorithm, ready to play the joint env.
@@ -105,7 +108,7 @@ def _load_shared(load_class: Callable[[], type[BaseAlgorithm]]) -> Callable[[Pat
 
 
 ALGOS: dict[str, AlgoSpec] = {
-    "maddpg": AlgoSpec(_maddpg),
+    "maddpg": AlgoSpec(_maddpg, any_thread_count=True),  # tests/test_maddpg_update.py
     # The paper's centralized DQN: one Discrete action over every joint phase choice.
     "dqn": AlgoSpec(_dqn, wrap_env=_joint_discrete, load_predictor=_load_joint_dqn),
     # One DQN / DDPG shared by all intersections (SuperSuit), each agent acting on its own observation.

@@ -375,8 +375,8 @@ def build_parser() -> argparse.ArgumentParser:
         type=_threads,
         default="auto",
         metavar="N|auto",
-        help="torch's threads (default auto: the cores that other work leaves free when the run starts, one less when "
-        "validations play beside it; OMP_NUM_THREADS wins; recorded in config.yml, and a resumed run takes the same count)",
+        help="torch's threads (default auto: the cores that other work leaves free when the run starts, one less while "
+        "a validation plays beside it; OMP_NUM_THREADS wins; recorded in config.yml, and a resumed run takes the same count)",
     )
     tr.add_argument(
         "--inline-validation",

@@ -118,9 +118,10 @@ def train(
         decisions so far and the mean delay; False ends the training there (its model is saved as a
         finished run's): how ``sb3-maddpg tune`` prunes a trial
     :param threads: torch's intra-op threads: ``"auto"``, the cores other work leaves free when the run starts, one
-        less when its validations play beside it (:mod:`sb3_maddpg.common.threads`; ``OMP_NUM_THREADS`` wins), a
-        count, or None to leave torch's setting
-        as it is. The count is recorded in ``config.yml``; a resumed run takes it again unless given one
+        less while a validation plays beside it (for the whole run for the learners whose update depends on the
+        count: :mod:`sb3_maddpg.common.threads`; ``OMP_NUM_THREADS`` wins), a
+        count, or None to leave torch's setting as it is. The count is recorded in ``config.yml``; a resumed run
+        takes it again unless given one
     :param device: where the networks live: ``cpu``, ``cuda``, ``cuda:N`` or ``auto`` (CUDA when there is one),
         recorded in ``config.yml`` beside the hyperparameters (a resources setting: compare's found runs are
         not matched on it); None: the entry's ``device``, else ``auto``; a resumed run's own
@@ -159,14 +160,8 @@ def train(
     if checkpoint_every is not None and checkpoint_every < 1:
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
     n_envs = hyperparams.get("n_envs", 1)
-    # A resumed run keeps the thread count it started on (a count can change a result's last bits). A new one
-    # leaves a core to its validations when they play beside it: torch's threads spin while one waits for its
-    # core (cologne8 on 2 cores, two threads: 2.3-2.9 s an episode, 9-10 s while a validation plays; one: 3.0-3.3 throughout).
-    # A count given (--threads, OMP_NUM_THREADS: a worker's share) is the run's whole share of the cores.
     beside = validation is not None and not inline_validation and on_validation is None
-    chosen = threads == "auto" and given_threads() is None
-    reserve = 1 if beside and chosen and validation.start <= start.n_timesteps else 0
-    start.threads = apply_threads(start.threads if threads == "auto" and start.threads is not None else threads, reserve)
+    shared = _apply_threads(threads, start, validation if beside else None, algo_spec(algo).any_thread_count)
     if announce is not None:
         done = f", from its checkpoint at {checkpoint.step} decisions" if checkpoint is not None else ""
         checks = f", validated on seeds {', '.join(map(str, validation.seeds))}" if validation is not None else ""
@@ -212,9 +207,9 @@ def train(
                     callbacks.append(RestoreRandomState(checkpoint.state))
                 if validation is not None:
                     given = (validation, out, net, start.settings, per_decision, verbose, announce)
-                    # the training's cores and the validations' own while the training waits for them
-                    cores = start.threads + reserve
-                    validator = ValidationCallback(*given, proceed=on_validation, inline=inline_validation, processes=cores)
+                    validator = ValidationCallback(
+                        *given, proceed=on_validation, inline=inline_validation, processes=start.threads, threads=shared
+                    )
                     callbacks.append(validator)
                 kept = f"its checkpoints from before are kept in {checkpoints}" if checkpoint_every else "no model was saved"
                 callbacks.append(StopOnDivergence(CHECK_EVERY * per_decision, kept))
@@ -244,6 +239,36 @@ def train(
             venv.close()
             curve.close()
     return folder.out / "model.zip"
+
+
+def _apply_threads(
+    threads: int | str | None, start: _Start, beside: cfg.ValidationSettings | None, any_count: bool
+) -> int | None:
+    """Set the run's torch threads (``start.threads``); return the count its validations share with it (one
+    thread less while one plays beside the training: :class:`~sb3_maddpg.validation.ValidationCallback`'s
+    ``threads``), or None.
+
+    Torch's threads spin while one waits for its core (cologne8 on 2 cores, two threads: 2.3-2.9 s an episode,
+    9-10 s while a validation played beside them), so a training leaves a core to the validations that play
+    beside it: only while one plays where the learner's update is the same on any count, for the whole run
+    otherwise. A count given (``--threads``, ``OMP_NUM_THREADS``: a worker's share) is the run's whole share,
+    and a resumed run keeps the count it started on.
+
+    :param threads: the ``threads`` setting of :func:`train`
+    :param start: the run's start (a resumed run's recorded count)
+    :param beside: the validation settings when the validations play beside the training, else None
+    :param any_count: the learner's update gives the same bits on any thread count
+    """
+    chosen = threads == "auto" and given_threads() is None
+    recorded = threads == "auto" and start.threads is not None
+    start.threads = apply_threads(start.threads if recorded else threads)
+    if beside is None or not chosen:
+        return None
+    if any_count:
+        return start.threads
+    if not recorded and beside.start <= start.n_timesteps:
+        start.threads = apply_threads(max(1, start.threads - 1))
+    return None
 
 
 def _new(

@@ -16,8 +16,8 @@ lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy).
 compare --load-best`` evaluates the ``best_model.zip`` of the runs that have one.
 
 A validation saves the policy (a snapshot) and plays it in a fresh process of its own, through
-libsumo, while the training goes on (:func:`sb3_maddpg.training.train`'s ``threads="auto"`` leaves
-the validations a core); its row and ``best_model.zip`` are written once it has ended, in order. A
+libsumo, while the training goes on (with :func:`sb3_maddpg.training.train`'s ``threads="auto"``, on
+one torch thread less meanwhile); its row and ``best_model.zip`` are written once it has ended, in order. A
 validation slower than the training's episodes does not hold the training back: the next snapshot
 waits its turn (the one after that waits for the first to end). When the training waits for its
 validations (at its end, before a checkpoint, and where a result decides whether the training goes
@@ -25,7 +25,7 @@ on, ``sb3-maddpg tune``'s pruning), their seeds play on the training's cores too
 plays in the training process instead, through traci while the training's own simulation holds this
 process's libsumo (about 3x slower per episode on cologne8). Either way a validation scores the same
 and leaves the training's random generators as they were, so a run with validation trains exactly as
-one without on the same thread count; a checkpoint, and the end of the training, wait for the
+one without; a checkpoint, and the end of the training, wait for the
 validations under way.
 """
 
@@ -143,6 +143,9 @@ class ValidationCallback(BaseCallback):
         libsumo) instead of in a process of their own
     :param processes: how many processes the validations may use while the training waits for them (at
         its end, before a checkpoint, for ``proceed``); beside the training they play in one
+    :param threads: the training's torch threads, of which it leaves one (down to one) to a validation's process
+        while one plays beside it; None: torch's count is left alone. MADDPG's update gives the same bits on any
+        count (``tests/test_maddpg_update.py``), so the count may follow the validations' timing
     """
 
     def __init__(
@@ -157,13 +160,17 @@ class ValidationCallback(BaseCallback):
         proceed: Callable[[int, float], bool] | None = None,
         inline: bool = False,
         processes: int = 1,
+        threads: int | None = None,
     ) -> None:
         super().__init__(verbose)
         if processes < 1:
             raise ValueError(f"processes must be >= 1, got {processes}")
+        if threads is not None and threads < 1:
+            raise ValueError(f"threads must be >= 1, got {threads}")
         self.proceed = proceed
         self.inline = inline
         self.processes = processes
+        self.threads = threads
         self._pool: LocalPool | None = None
         self._pending: deque[_Pending] = deque()
         self.announce = announce if announce is not None else print if verbose else None
@@ -198,10 +205,21 @@ class ValidationCallback(BaseCallback):
 
     def _on_step(self) -> bool:
         self._collect(wait=False)
+        go_on = True
         if self._decisions() >= self._next and any(self.locals.get("dones", ())):
             delay = self.validate()
-            return self.proceed is None or delay is None or bool(self.proceed(self._last, delay))
-        return True
+            go_on = self.proceed is None or delay is None or bool(self.proceed(self._last, delay))
+        self._share_cores()
+        return go_on
+
+    def _share_cores(self) -> None:
+        """Torch on one thread less while a validation plays beside the training, on all of them otherwise."""
+        if self.threads is None:
+            return
+        playing = any(task.started and not task.ready() for pending in self._pending for task in pending.tasks)
+        threads = max(1, self.threads - 1) if playing else self.threads
+        if th.get_num_threads() != threads:
+            th.set_num_threads(threads)
 
     def _on_training_end(self) -> None:
         # A run that stops between episode ends still scores its final policy.
@@ -291,6 +309,7 @@ class ValidationCallback(BaseCallback):
         finally:
             if self._pool is not None:
                 self._pool.processes = 1  # beside the training again: one at a time
+            self._share_cores()
 
     def close(self) -> None:
         """Stop the validations under way (an interrupted training) and remove their snapshots."""
@@ -298,6 +317,7 @@ class ValidationCallback(BaseCallback):
             self._pool.terminate()
         while self._pending:
             shutil.rmtree(self._pending.popleft().folder, ignore_errors=True)
+        self._share_cores()  # the training's own count again
 
     def _record(self, decisions: int, folder: Path, results: Sequence[Any], seconds: float) -> float:
         """Log one validation's results (a delay, or why SUMO failed, per seed) and keep its snapshot if best."""

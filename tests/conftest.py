@@ -237,6 +237,14 @@ def fail_in_worker(*args: Any) -> None:
 
 
 @pytest.fixture
+def restore_threads() -> Iterator[None]:
+    """Torch's thread count restored after the test."""
+    threads = th.get_num_threads()
+    yield
+    th.set_num_threads(threads)
+
+
+@pytest.fixture
 def auto_threads_on_an_idle_machine(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
     """``threads="auto"`` as on an idle machine (no ``OMP_NUM_THREADS``, no other load); torch's count restored after."""
     from sb3_maddpg.common import threads as threads_module

@@ -311,8 +311,9 @@ def test_models_saved_by_0_1_0_load_and_predict_as_they_did(name, env_kwargs, tm
         np.testing.assert_array_equal(model.predict(expected["obs"], deterministic=True)[0], predictions)
     obs, actions = th.as_tensor(expected["obs"]), th.as_tensor(expected["actions"])
     model.policy.set_training_mode(False)
-    with th.no_grad():
-        np.testing.assert_array_equal(model.critic(obs, model.critic.one_hot(actions)).numpy(), expected["q"])
+    with th.no_grad():  # to float32 rounding: later kernels sum in another order (the bias inside the matmul)
+        q = model.critic(obs, model.critic.one_hot(actions)).numpy()
+    np.testing.assert_allclose(q, expected["q"], rtol=1e-6, atol=1e-7)
     np.testing.assert_array_equal(model.get_sub_policies(), expected["sub_policies"])
     if name == "slots-own-head":  # every flat setting of 0.1.0 was saved with a value of its own: each reaches its group
         assert model.exploration == Exploration("greedy", noise_std=0.05, fraction=0.5, initial_eps=1.0, final_eps=0.1)

@@ -99,9 +99,14 @@ def test_update_that_multiplies_only_what_a_critic_reads_equals_the_loop(critic,
     _assert_batched_update_equals_loop(CHAIN, critic)
 
 
+# grid4x4's layout: each of 16 lights next to 2-4 others
+GRID = tuple(
+    tuple(j for j in (i - 4, i + 4, i - 1 if i % 4 else -1, i + 1 if i % 4 != 3 else -1) if 0 <= j < 16) for i in range(16)
+)
+
+
 def test_grid_neighbourhood_critics_multiply_only_what_they_read():
-    grid = [(j for j in (i - 4, i + 4, i - 1 if i % 4 else -1, i + 1 if i % 4 != 3 else -1) if 0 <= j < 16) for i in range(16)]
-    env = CueMatchingEnv(n_agents=16, neighbours=tuple(tuple(near) for near in grid))
+    env = CueMatchingEnv(n_agents=16, neighbours=GRID)
     inputs = MADDPG(env, policy_kwargs=dict(critic_input="neighbours", own_action_head=True)).critic.inputs
     assert inputs.read_index is not None and inputs.read_index.shape[1] < critic_inputs.SPARSE_READS * inputs.joint_features
     joint = MADDPG(env).critic.inputs
@@ -109,8 +114,8 @@ def test_grid_neighbourhood_critics_multiply_only_what_they_read():
 
 
 def test_a_layer_shared_by_every_row_equals_its_copies():
-    """One network for every agent (``share_actor``) multiplies all rows at once: the values and gradients
-    of a layer with its weights copied per row."""
+    """One network for every agent (``share_actor``) multiplies every row by a view of its weights: the values
+    and gradients of a layer with its weights copied per row."""
     layer = StackedLinear(1, 5, 3)
     x, index = th.randn(4, 8, 5), th.zeros(4, dtype=th.long)
     out = layer(x, index)
@@ -120,3 +125,35 @@ def test_a_layer_shared_by_every_row_equals_its_copies():
     reference = th.autograd.grad(copies.pow(2).sum(), [layer.weight, layer.bias])
     for got, expected in zip(grads, reference, strict=True):
         assert th.allclose(got, expected, atol=1e-5)
+
+
+# The default's networks, and the shared critics whose first layer every agent's gradient updates
+THREADED = [
+    dict(critic_input="neighbours", share_actor=True, own_action_head=True),
+    dict(critic_input="neighbours", share_critic=True, share_actor=True),
+    dict(critic_input="joint", share_critic=True),
+    dict(critic_input="mean-field", share_critic=True, own_action_head=True),
+]
+
+
+@pytest.mark.parametrize("policy_kwargs", THREADED, ids=["default", "slots", "shared-joint", "shared-mean-field"])
+def test_the_update_gives_the_same_bits_on_any_thread_count(policy_kwargs, restore_threads):
+    """A training takes one thread less while a validation plays beside it: its update must not depend on the
+    count. BLAS splits a long sum between threads (an actor shared by 16 agents sums its gradient over 16 x 512
+    rows), and so do torch's reductions to a few values and the accumulation of indexed gradients."""
+
+    def trained(threads: int) -> dict[str, th.Tensor]:
+        th.set_num_threads(threads)
+        env = CueMatchingEnv(n_agents=16, neighbours=GRID)
+        model = MADDPG(env, learning_starts=512, batch_size=512, seed=3, policy_kwargs=policy_kwargs).learn(516)
+        adam = {
+            f"{net}.{i}.{k}": v
+            for net in ("actor", "critic")
+            for i, state in getattr(model, net).optimizer.state_dict()["state"].items()
+            for k, v in state.items()
+        }
+        return {**model.policy.state_dict(), **adam}
+
+    one, four = trained(1), trained(4)
+    assert one.keys() == four.keys()
+    assert [k for k in one if not th.equal(one[k], four[k])] == []

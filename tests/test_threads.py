@@ -18,13 +18,6 @@ from sb3_maddpg.training import train
 from sb3_maddpg.training_env import make_training_venv
 
 
-@pytest.fixture
-def restore_threads():
-    threads = th.get_num_threads()
-    yield
-    th.set_num_threads(threads)
-
-
 def test_free_threads_share_the_cores_that_other_work_leaves():
     cores = usable_cores()
     assert free_threads(others=0.0) == cores
@@ -32,11 +25,8 @@ def test_free_threads_share_the_cores_that_other_work_leaves():
     assert free_threads(others=cores + 5.0) == 1
     assert free_threads(processes=cores, others=0.0) == 1
     assert free_threads(processes=2, others=0.0) == max(1, cores // 2)
-    assert free_threads(others=0.0, reserve=1) == max(1, cores - 1)  # a core for the run's validations
     with pytest.raises(ValueError, match="processes must be >= 1"):
         free_threads(processes=0)
-    with pytest.raises(ValueError, match="reserve must be >= 0"):
-        free_threads(reserve=-1)
 
 
 def test_omp_num_threads_wins_over_the_free_cores(monkeypatch, restore_threads):
@@ -111,16 +101,22 @@ def test_the_device_is_recorded_beside_the_hyperparameters(tmp_path):
 
 
 @pytest.mark.usefixtures("auto_threads_on_an_idle_machine")
-def test_a_run_leaves_a_core_to_the_validations_that_play_beside_it(tmp_path):
-    """Torch's threads spin while one of them waits for its core: a training whose validation plays in a
-    process beside it takes one core less, unless the validation plays in it."""
+def test_a_run_leaves_a_core_to_a_validation_while_it_plays_beside_it(tmp_path, monkeypatch):
+    """Torch's threads spin while one of them waits for its core: while a validation plays in a process beside
+    the training, torch takes one thread less; before and after it, all the free cores (the recorded count)."""
+    import conftest
+
+    from sb3_maddpg import validation
+
+    monkeypatch.setattr(validation, "_play_in_worker", conftest.play_slowly_in_worker)  # 3 s: episodes go on meanwhile
     config = tmp_path / "maddpg.yml"
-    config.write_text("tiny:\n  validation: {seeds: [100], start: 30, every: 30}\n")
+    config.write_text("tiny:\n  validation: {seeds: [100], start: 30, every: 1000}\n")
+    counts: list[int] = []
+    set_num_threads = th.set_num_threads
+    monkeypatch.setattr(th, "set_num_threads", lambda n: (counts.append(n), set_num_threads(n)))
     cores = usable_cores()
-
-    def threads(name: str, **kwargs) -> int:
-        train("maddpg", "tiny", tmp_path / name, config_file=config, timesteps=30, progress_bar=False, **kwargs)
-        return yaml.safe_load((tmp_path / name / "config.yml").read_text())["threads"]
-
-    assert threads("beside") == max(1, cores - 1)
-    assert threads("inline", inline_validation=True) == cores
+    train("maddpg", "tiny", tmp_path / "run", config_file=config, timesteps=300, progress_bar=False)
+    assert yaml.safe_load((tmp_path / "run" / "config.yml").read_text())["threads"] == cores
+    if cores > 1:
+        assert set(counts) == {cores, cores - 1} and counts[-2:] == [cores - 1, cores]  # one less during the validation
+    assert th.get_num_threads() == cores

@@ -7,15 +7,17 @@ update of grid4x4's entry (16 lights, batch 512) on 2 cores (``benchmarks/update
 and 454.8 ms on two (``OMP_WAIT_POLICY=PASSIVE``: 83.9 ms idle, 161.6 ms busy). So a training's count comes
 from the cores left free when it starts: this process's cores (its CPU affinity, within a
 container's CPU quota) less the load of the other processes (the 1-minute load average less this
-process's own recent CPU use), at least one; a training whose validations play in a process beside
-it keeps one of them free for that process (``reserve``: on 2 cores, cologne8's episodes took 9-10 s
-instead of 2.3-2.9 while a validation played beside two threads, and 3.0-3.3 s throughout on one).
+process's own recent CPU use), at least one. While one of its validations plays in a process beside
+it, a MADDPG training leaves that process a core: torch takes one thread less meanwhile
+(:class:`sb3_maddpg.validation.ValidationCallback`'s ``threads``; on 2 cores, cologne8's episodes took
+9-10 s instead of 2.3-2.9 while a validation played beside two threads, and 3.0-3.3 s on one).
 
-The count is chosen once per run and recorded in its ``config.yml``, and a resumed run takes it
-again: a thread count can change the last bits of a result (a reduction split over threads), so a
-run must keep its count to retrace itself. Two runs of one seed train the same model when they run
-on the same count: pin it (``train --threads N``, ``OMP_NUM_THREADS``) where bit-for-bit reproduction
-matters across machines or loads.
+MADDPG's update gives the same bits on any thread count (no sum it computes is split between
+threads: ``tests/test_maddpg_update.py`` checks 1 against 4 threads), so its count may change during a
+run. SB3's DQN and DDPG are not checked for that: a baseline whose validations play beside it takes
+one thread less for the whole run. The count is chosen once per run and recorded in its
+``config.yml``, and a resumed run takes it again; pin it (``train --threads N``, ``OMP_NUM_THREADS``)
+where a baseline must reproduce bit for bit across machines or loads.
 """
 
 from __future__ import annotations
@@ -74,19 +76,16 @@ def _own_cpu_seconds() -> float:
 _WATCH = LoadWatch()
 
 
-def free_threads(processes: int = 1, others: float | None = None, reserve: int = 0) -> int:
+def free_threads(processes: int = 1, others: float | None = None) -> int:
     """Threads for each of ``processes`` processes that share this process's free cores (at least 1).
 
     :param processes: processes that run side by side on these cores
     :param others: the cores other work keeps busy (default: the load average now, less this process's own use)
-    :param reserve: cores kept free for this process's own helpers (a training's background validation)
     """
     if processes < 1:
         raise ValueError(f"processes must be >= 1, got {processes}")
-    if reserve < 0:
-        raise ValueError(f"reserve must be >= 0, got {reserve}")
     others = _WATCH.others() if others is None else others
-    free = usable_cores() - others - reserve
+    free = usable_cores() - others
     return max(1, int(free + 0.5) // processes)
 
 
@@ -96,19 +95,18 @@ def given_threads() -> int | None:
     return int(given) if given.isdigit() and int(given) > 0 else None
 
 
-def use_free_cores(processes: int = 1, threads: int | None = None, reserve: int = 0) -> int:
+def use_free_cores(processes: int = 1, threads: int | None = None) -> int:
     """Set torch's intra-op threads to ``threads``, or to :func:`free_threads` unless ``OMP_NUM_THREADS``
     says otherwise; return the count set.
 
     :param processes: processes that run side by side on this machine's cores
     :param threads: the count to use (None: from the free cores)
-    :param reserve: cores kept free for this process's own helpers (see :func:`free_threads`)
     """
     import torch
 
     if threads is None:
         given = given_threads()
-        threads = given if given is not None else free_threads(processes, reserve=reserve)
+        threads = given if given is not None else free_threads(processes)
     if threads < 1:
         raise ValueError(f"threads must be >= 1, got {threads}")
     if torch.get_num_threads() != threads:
@@ -137,16 +135,15 @@ def check_threads(threads: Any) -> None:
         raise ValueError(f"threads must be 'auto', a whole number >= 1 or None, got {threads!r}")
 
 
-def apply_threads(threads: int | str | None, reserve: int = 0) -> int:
+def apply_threads(threads: int | str | None) -> int:
     """Apply a training's ``threads`` setting; return torch's thread count.
 
     :param threads: ``"auto"`` (the free cores, unless ``OMP_NUM_THREADS`` is set), a count, or None (torch's
         setting as it is)
-    :param reserve: with ``"auto"``, cores kept free for the training's background validation
     """
     import torch
 
     check_threads(threads)
     if threads is None:
         return torch.get_num_threads()
-    return use_free_cores(threads=None if threads == "auto" else int(threads), reserve=reserve)
+    return use_free_cores(threads=None if threads == "auto" else int(threads))

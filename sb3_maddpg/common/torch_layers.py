@@ -40,15 +40,35 @@ class StackedLinear(nn.Module):
             self.bias.uniform_(-1.0, 1.0).mul_(bounds.view(n, 1, 1))
 
     def forward(self, x: th.Tensor, index: th.Tensor | None = None) -> th.Tensor:
-        """:param x: ``[n, batch, in_features]`` (or ``[batch, in_features]`` when ``n == 1``);
-        ``[len(index), batch, in_features]`` with ``index``
+        """:param x: ``[n, batch, in_features]`` (any number of rows when ``n == 1``); ``[len(index), batch,
+        in_features]`` with ``index``
         :param index: the network of each input row (None: row j uses network j)
         """
-        if index is None:
-            return th.matmul(x, self.weight) + self.bias
-        if self.weight.shape[0] == 1:  # one network for every row: one matmul, without copying its weights per row
-            return th.matmul(x, self.weight[0]) + self.bias[0]
-        return th.matmul(x, self.weight[index]) + self.bias[index]
+        weight = self.weight
+        if weight.shape[0] == 1:
+            # one network for every row, as a view: each row's weight gradient is its own product (batch-long
+            # sums, the rows' products then added), so that no matmul sums over all rows' samples at once, which
+            # BLAS splits between threads: the results do not depend on the thread count
+            weight = weight.expand(x.shape[0], -1, -1)
+        elif index is not None:
+            weight = weight.index_select(0, index)
+        bias = self.bias.index_select(0, index) if index is not None and self.bias.shape[0] > 1 else self.bias
+        return th.baddbmm(bias, x, weight)  # the bias added by the matmul (broadcast), not in a pass of its own
+
+
+def gather_rows(weight: th.Tensor, nets: th.Tensor, rows: th.Tensor) -> th.Tensor:
+    """``weight[nets, rows]`` of a stacked ``[n, in, out]`` weight, through ``index_select``: the gradient of a
+    row gathered several times (one network shared by several agents) is then summed in an order that does
+    not depend on the thread count, which advanced indexing's is not.
+
+    :param weight: the stacked weight
+    :param nets: the network of each gathered row (broadcast against ``rows``)
+    :param rows: the row of each gathered row
+    :return: ``[*broadcast(nets, rows), out]``
+    """
+    flat = nets * weight.shape[1] + rows
+    gathered = weight.reshape(-1, weight.shape[-1]).index_select(0, flat.flatten())
+    return gathered.view(*flat.shape, weight.shape[-1])
 
 
 class StackedBatchNorm(nn.Module):
@@ -90,7 +110,7 @@ class StackedBatchNorm(nn.Module):
             rows = th.bincount(index, minlength=n).view(n, 1, 1)
             count = (rows * x.shape[1]).clamp_min(1).to(x.dtype)
             mean = x.new_zeros(n, 1, x.shape[-1]).index_add_(0, index, x.sum(dim=1, keepdim=True)) / count
-            sq = (x - mean[index]).pow(2).sum(dim=1, keepdim=True)
+            sq = (x - mean.index_select(0, index)).pow(2).sum(dim=1, keepdim=True)
             var = x.new_zeros(n, 1, x.shape[-1]).index_add_(0, index, sq) / count
             used = rows > 0  # a network no row uses keeps its running statistics
             self._update_running(
@@ -98,10 +118,11 @@ class StackedBatchNorm(nn.Module):
                 th.where(used, var, self.running_var),
                 count / (count - 1).clamp_min(1),
             )
-            mean, var = mean[index], var[index]
+            mean, var = mean.index_select(0, index), var.index_select(0, index)
         else:
-            mean, var = self.running_mean[index], self.running_var[index]
-        return (x - mean) / th.sqrt(var + self.eps) * self.weight[index] + self.bias[index]
+            mean, var = self.running_mean.index_select(0, index), self.running_var.index_select(0, index)
+        weight, bias = self.weight.index_select(0, index), self.bias.index_select(0, index)
+        return (x - mean) / th.sqrt(var + self.eps) * weight + bias
 
     def _update_running(self, mean: th.Tensor, var: th.Tensor, bessel: float | th.Tensor) -> None:
         with th.no_grad():
@@ -151,7 +172,10 @@ def clip_grad_norm_per_network(parameters: Iterable[nn.Parameter], max_norm: flo
     :return: the norm of each network before clipping
     """
     grads = [p.grad for p in parameters if p.grad is not None]
-    sq_norms = th.stack([g.pow(2).flatten(1).sum(dim=1) for g in grads]).sum(dim=0)
+    # each last-dimension row summed first: a single sum over a large parameter would be split between threads,
+    # and so would depend on their count
+    rows = [g.pow(2).reshape(g.shape[0], -1, g.shape[-1] if g.dim() > 1 else 1) for g in grads]
+    sq_norms = th.stack([r.sum(dim=-1).sum(dim=-1) for r in rows]).sum(dim=0)
     norms = sq_norms.sqrt()
     scale = (max_norm / (norms + 1e-6)).clamp(max=1.0)
     for g in grads:

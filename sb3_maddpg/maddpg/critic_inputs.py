@@ -25,7 +25,7 @@ import torch as th
 from torch import nn
 
 from sb3_maddpg.common.agent_layout import AgentLayout
-from sb3_maddpg.common.torch_layers import StackedLinear
+from sb3_maddpg.common.torch_layers import StackedLinear, gather_rows
 
 # A critic that reads at most this share of the joint input multiplies only what it reads (a gather and a
 # batched matmul) instead of the whole input under a mask: the gather costs more than the skipped products above it.
@@ -94,7 +94,9 @@ class CriticInput(nn.Module):
         """
         if self.read_index is None:
             return th.einsum("bd,ndh->nbh", x, self.weight(layer)) + layer.bias
-        return th.bmm(x.T[self.read_index].transpose(1, 2), self.read_weight(layer)) + layer.bias
+        # the read inputs gathered along the rows of x (contiguous), then each critic's [batch, K] as a strided view
+        read = x.index_select(1, self.read_index.flatten()).view(x.shape[0], *self.read_index.shape).transpose(0, 1)
+        return th.baddbmm(layer.bias, read, self.read_weight(layer))
 
     def index_reads(self, reads: th.Tensor | None) -> None:
         """Keep the indices of the joint inputs each critic reads when they are few (at most
@@ -163,10 +165,10 @@ class JointInput(CriticInput):
         return layer.weight if self.mask is None else layer.weight * self.mask
 
     def read_weight(self, layer: StackedLinear) -> th.Tensor:
-        return layer.weight[self.net_of_agent.unsqueeze(1), self.read_index] * self.read_valid
+        return gather_rows(layer.weight, self.net_of_agent.unsqueeze(1), self.read_index) * self.read_valid
 
     def own_action_rows(self, layer: StackedLinear) -> th.Tensor:
-        rows = layer.weight[self.net_of_agent.unsqueeze(1), self.own_action_index]
+        rows = gather_rows(layer.weight, self.net_of_agent.unsqueeze(1), self.own_action_index)
         if self.mask is None:
             return rows
         return rows * self.mask[self.net_of_agent.unsqueeze(1), self.own_action_index]  # as the first layer reads them
@@ -223,6 +225,8 @@ class BlockInput(CriticInput):
             self.register_buffer("read_rows", rows.gather(1, self.read_index), persistent=False)
             read_scale = scale.gather(1, self.read_index.unsqueeze(-1)) * self.read_valid
             self.register_buffer("read_scale", read_scale, persistent=False)
+        own_rows = self.max_obs + th.arange(self.max_actions)  # block 0's action
+        self.register_buffer("own_rows", own_rows, persistent=False)
         n_blocks = 1 + max((b for agent in blocks for _, b, _ in agent), default=1)
         self.in_features = n_blocks * (self.max_obs + self.max_actions)
         self.fan_in = [self.in_features + (self.n_agents if shared else 0)] * self.n_nets
@@ -254,14 +258,13 @@ class BlockInput(CriticInput):
         return rows, scale.unsqueeze(-1)
 
     def weight(self, layer: StackedLinear) -> th.Tensor:
-        return layer.weight[self.net_of_agent.unsqueeze(1), self.row_index] * self.row_scale
+        return gather_rows(layer.weight, self.net_of_agent.unsqueeze(1), self.row_index) * self.row_scale
 
     def read_weight(self, layer: StackedLinear) -> th.Tensor:
-        return layer.weight[self.net_of_agent.unsqueeze(1), self.read_rows] * self.read_scale
+        return gather_rows(layer.weight, self.net_of_agent.unsqueeze(1), self.read_rows) * self.read_scale
 
     def own_action_rows(self, layer: StackedLinear) -> th.Tensor:
-        start = self.max_obs  # block 0's action
-        return layer.weight[self.net_of_agent, start : start + self.max_actions]
+        return gather_rows(layer.weight, self.net_of_agent.unsqueeze(1), self.own_rows)
 
 
 class SlotInput(BlockInput):

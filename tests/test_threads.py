@@ -120,3 +120,13 @@ def test_a_run_leaves_a_core_to_a_validation_while_it_plays_beside_it(tmp_path, 
     if cores > 1:
         assert set(counts) == {cores, cores - 1} and counts[-2:] == [cores - 1, cores]  # one less during the validation
     assert th.get_num_threads() == cores
+
+
+@pytest.mark.usefixtures("auto_threads_on_an_idle_machine")
+def test_a_baseline_leaves_a_core_to_its_validations_for_the_whole_run(tmp_path):
+    """SB3's learners are not checked to give the same bits on any thread count: their count stays as chosen,
+    one core less than the free ones when their validations play beside them."""
+    config = tmp_path / "idqn.yml"
+    config.write_text("tiny:\n  learning_starts: 10\n  validation: {seeds: [100], start: 30, every: 1000}\n")
+    train("idqn", "tiny", tmp_path / "run", config_file=config, timesteps=60, progress_bar=False)
+    assert yaml.safe_load((tmp_path / "run" / "config.yml").read_text())["threads"] == max(1, usable_cores() - 1)

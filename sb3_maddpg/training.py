@@ -161,7 +161,7 @@ def train(
         raise cfg.ConfigError(f"checkpoint_every must be >= 1 network decisions, got {checkpoint_every}")
     n_envs = hyperparams.get("n_envs", 1)
     beside = validation is not None and not inline_validation and on_validation is None
-    shared = _apply_threads(threads, start, validation if beside else None, algo_spec(algo).any_thread_count)
+    cores, shared = _apply_threads(threads, start, validation if beside else None, algo_spec(algo).any_thread_count)
     if announce is not None:
         done = f", from its checkpoint at {checkpoint.step} decisions" if checkpoint is not None else ""
         checks = f", validated on seeds {', '.join(map(str, validation.seeds))}" if validation is not None else ""
@@ -208,7 +208,7 @@ def train(
                 if validation is not None:
                     given = (validation, out, net, start.settings, per_decision, verbose, announce)
                     validator = ValidationCallback(
-                        *given, proceed=on_validation, inline=inline_validation, processes=start.threads, threads=shared
+                        *given, proceed=on_validation, inline=inline_validation, processes=cores, threads=shared
                     )
                     callbacks.append(validator)
                 kept = f"its checkpoints from before are kept in {checkpoints}" if checkpoint_every else "no model was saved"
@@ -243,10 +243,10 @@ def train(
 
 def _apply_threads(
     threads: int | str | None, start: _Start, beside: cfg.ValidationSettings | None, any_count: bool
-) -> int | None:
-    """Set the run's torch threads (``start.threads``); return the count its validations share with it (one
-    thread less while one plays beside the training: :class:`~sb3_maddpg.validation.ValidationCallback`'s
-    ``threads``), or None.
+) -> tuple[int, int | None]:
+    """Set the run's torch threads (``start.threads``); return the cores its validations may use while the
+    training waits for them, and the count they share with it (one thread less while one plays beside the
+    training: :class:`~sb3_maddpg.validation.ValidationCallback`'s ``threads``), or None.
 
     Torch's threads spin while one waits for its core (cologne8 on 2 cores, two threads: 2.3-2.9 s an episode,
     9-10 s while a validation played beside them), so a training leaves a core to the validations that play
@@ -261,14 +261,14 @@ def _apply_threads(
     """
     chosen = threads == "auto" and given_threads() is None
     recorded = threads == "auto" and start.threads is not None
-    start.threads = apply_threads(start.threads if recorded else threads)
+    cores = start.threads = apply_threads(start.threads if recorded else threads)
     if beside is None or not chosen:
-        return None
+        return cores, None
     if any_count:
-        return start.threads
+        return cores, cores
     if not recorded and beside.start <= start.n_timesteps:
-        start.threads = apply_threads(max(1, start.threads - 1))
-    return None
+        start.threads = apply_threads(max(1, cores - 1))
+    return cores, None
 
 
 def _new(

@@ -216,7 +216,7 @@ class ValidationCallback(BaseCallback):
         """Torch on one thread less while a validation plays beside the training, on all of them otherwise."""
         if self.threads is None:
             return
-        playing = any(task.started and not task.ready() for pending in self._pending for task in pending.tasks)
+        playing = self._pool is not None and self._pool.running() > 0
         threads = max(1, self.threads - 1) if playing else self.threads
         if th.get_num_threads() != threads:
             th.set_num_threads(threads)

@@ -193,6 +193,11 @@ class LocalPool:
                 continue
             self._running.append(result)
 
+    def running(self) -> int:
+        """How many tasks run now (the ended ones collected, waiting ones started where a process is free)."""
+        self._pump()
+        return len(self._running)
+
     def wait_any(self, timeout: float | None = None) -> None:
         """Wait until a running task ends (its reply, or its process's end), or ``timeout`` seconds.
 

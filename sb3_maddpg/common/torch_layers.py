@@ -44,15 +44,14 @@ class StackedLinear(nn.Module):
         in_features]`` with ``index``
         :param index: the network of each input row (None: row j uses network j)
         """
-        weight = self.weight
+        weight, bias = self.weight, self.bias
         if weight.shape[0] == 1:
             # one network for every row, as a view: each row's weight gradient is its own product (batch-long
             # sums, the rows' products then added), so that no matmul sums over all rows' samples at once, which
             # BLAS splits between threads: the results do not depend on the thread count
             weight = weight.expand(x.shape[0], -1, -1)
         elif index is not None:
-            weight = weight.index_select(0, index)
-        bias = self.bias.index_select(0, index) if index is not None and self.bias.shape[0] > 1 else self.bias
+            weight, bias = weight.index_select(0, index), bias.index_select(0, index)
         return th.baddbmm(bias, x, weight)  # the bias added by the matmul (broadcast), not in a pass of its own
 
 

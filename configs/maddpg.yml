@@ -9,8 +9,8 @@
 # The one default, for any network without an entry (docs/defaults.md says what each key does there
 # and what it was measured on). What it derives from the network: lights of the same shape (lanes
 # and phases) share one actor; each light's critic reads its own and its neighbouring lights'
-# observations and actions, and gives one value per own phase; the actors follow the exact gradient
-# of their expected Q over their phases. Random actions fall from 1 to 0 over 80% of the run (the
+# observations and actions (its own action an input like the others'); the actors follow the exact
+# gradient of their expected Q over their phases. Random actions fall from 1 to 0 over 80% of the run (the
 # first policies would jam the network), the critics fit the TD error with the Huber loss (a jam's
 # TD errors are huge), and from episode 10 on every second episode's policy plays four held-out SUMO
 # seeds; the run keeps the best as best_model.zip. 30 episodes of 360 decisions (10 s). A gradient step
@@ -30,7 +30,7 @@ default:
     gradient: expected
   critic_update:
     loss: huber
-  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=True)"
+  policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=False)"
   validation:
     seeds: [1000, 1001, 1002, 1003]
     start: 3600

@@ -100,7 +100,7 @@ def load_file(path: str | Path) -> dict[str, Any]:
     return data
 
 
-VALIDATION_FIELDS = ("seeds", "start", "every")  # the keys of a `validation` entry
+VALIDATION_FIELDS = ("seeds", "start", "every", "tolerance")  # the keys of a `validation` entry
 
 
 @dataclass(frozen=True)
@@ -110,21 +110,27 @@ class ValidationSettings:
     :param seeds: SUMO seeds of the validation episodes (one episode each)
     :param start: network decisions before the first validation
     :param every: network decisions between validations (validations wait for an episode's end)
+    :param tolerance: standard errors (of the mean over the seeds) by which a later policy's mean delay may
+        exceed the lowest one and still replace it as ``best_model.zip``: of two policies that the seeds
+        cannot tell apart, the run keeps the one trained longer (the one-standard-error rule); 0: the lowest
     """
 
     seeds: tuple[int, ...]
     start: int = 0
     every: int = 1
+    tolerance: float = 1.0
 
     @classmethod
     def from_config(cls, value: Mapping[str, Any], where: str) -> ValidationSettings:
         """Check and read a ``validation`` entry; a ConfigError names what is wrong.
 
-        :param value: the entry (``seeds``, optional ``start`` and ``every``)
+        :param value: the entry (``seeds``, optional ``start``, ``every`` and ``tolerance``)
         :param where: the file and key, for the message
         """
         if not isinstance(value, Mapping):
-            raise ConfigError(f"{where}: validation must be a dictionary with seeds (and start, every), got {value!r}")
+            raise ConfigError(
+                f"{where}: validation must be a dictionary with seeds (and start, every, tolerance), got {value!r}"
+            )
         for key in value:
             if key not in VALIDATION_FIELDS:
                 hint = did_you_mean(str(key), VALIDATION_FIELDS, f"; use {', '.join(VALIDATION_FIELDS)}")
@@ -139,7 +145,10 @@ class ValidationSettings:
             raise ConfigError(f"{where}: validation.start must be an integer >= 0 (network decisions), got {start!r}")
         if not _is_count(every) or every < 1:
             raise ConfigError(f"{where}: validation.every must be an integer >= 1 (network decisions), got {every!r}")
-        return cls(tuple(int(s) for s in seeds), int(start), int(every))
+        tolerance = value.get("tolerance", cls.tolerance)
+        if isinstance(tolerance, bool) or not isinstance(tolerance, int | float) or not 0 <= tolerance < float("inf"):
+            raise ConfigError(f"{where}: validation.tolerance must be a number >= 0 (standard errors), got {tolerance!r}")
+        return cls(tuple(int(s) for s in seeds), int(start), int(every), float(tolerance))
 
 
 def _is_count(value: Any) -> bool:

@@ -8,11 +8,13 @@ and evaluation seeds. An entry such as ::
       seeds: [1000, 1001]  # SUMO seeds of the validation episodes
       start: 3600          # first validation after this many network decisions
       every: 360           # and then every this many (validations run when an episode ends)
+      tolerance: 1.0       # standard errors: a later policy this close to the lowest mean is kept instead
 
 makes ``sb3-maddpg train`` play the current policy deterministically on each seed, append a row to
 ``validation.csv`` (``timesteps, delay_mean, delay_<seed>..., seconds, best``; ``timesteps`` counts
 network decisions, as the learning curve does) and keep the policy of the
-lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy). ``sb3-maddpg
+lowest mean delay as ``best_model.zip`` beside ``model.zip`` (the final policy), or a later one that
+the seeds cannot tell from it (``tolerance``, below). ``sb3-maddpg
 compare --load-best`` evaluates the ``best_model.zip`` of the runs that have one.
 
 A validation saves the policy (a snapshot) and plays it in a fresh process of its own, through
@@ -93,6 +95,14 @@ def play_candidate(candidate: str, network: Network, seeds: Sequence[int], env_k
     return results
 
 
+def standard_error(delays: Sequence[float]) -> float:
+    """The standard error of the mean of one validation's delays over its seeds (0 for one seed).
+
+    :param delays: each seed's mean delay
+    """
+    return float(np.std(delays, ddof=1) / np.sqrt(len(delays))) if len(delays) > 1 else 0.0
+
+
 def _play_in_worker(*args: Any) -> list[Any]:
     """:func:`play_candidate` in a validation's own process (a module-level function: the worker imports it)."""
     th.set_num_threads(1)  # a deterministic policy on one episode: nothing for more threads to do
@@ -119,6 +129,13 @@ class _Pending:
 
 class ValidationCallback(BaseCallback):
     """Validates the policy on held-out SUMO seeds and keeps the best one as ``best_model.zip``.
+
+    The best is the policy of the lowest mean delay, or a later one whose mean lies within
+    ``settings.tolerance`` standard errors of it (the lowest row's, over its seeds): of two policies that
+    the validation cannot tell apart, the longer-trained (the one-standard-error rule of model selection).
+    An early policy of a low mean is often one that a rarer traffic jams: on cologne3 the lowest mean,
+    at 4,320 of 10,800 decisions, jammed two of eight other held-out seeds, and the final policy, within
+    one standard error of it, none (docs/defaults.md).
 
     ``validation.csv`` has one row per validation: ``timesteps`` (network decisions so far, the
     unit of the learning curve's column), ``delay_mean`` and ``delay_<seed>`` (s/veh, written in
@@ -179,7 +196,8 @@ class ValidationCallback(BaseCallback):
         self.network = network
         self.env_kwargs = dict(env_kwargs)
         self.steps_per_decision = steps_per_decision
-        self.best_delay = np.inf
+        self.best_delay = np.inf  # the lowest mean delay so far
+        self.best_error = 0.0  # its standard error over the seeds
         self.last_delay = np.nan  # the mean delay of the last validation written
         self._next = settings.start
         self._last = -1  # decisions at the last validation
@@ -193,15 +211,20 @@ class ValidationCallback(BaseCallback):
         return self.model.num_timesteps // self.steps_per_decision
 
     def _init_callback(self) -> None:
-        due = self.settings.start * self.steps_per_decision <= self.model._total_timesteps  # a validation in the budget
-        if not self.inline and due:
-            self._background().start_server()  # its imports (2 s) beside the first episodes, not at the first validation
         rows = read_rows(self.csv_path)
         if rows:  # a resumed run
             delays = [float(row["delay_mean"]) for row in rows]
-            self.best_delay = float(np.nanmin(delays)) if not np.isnan(delays).all() else np.inf
+            if not np.isnan(delays).all():
+                lowest = rows[int(np.nanargmin(delays))]
+                self.best_delay = float(lowest["delay_mean"])
+                self.best_error = standard_error([float(lowest[f"delay_{s}"]) for s in self.settings.seeds])
             self._last = int(rows[-1]["timesteps"])
             self._next = max(self.settings.start, self._last + self.settings.every)
+
+    def _on_training_start(self) -> None:
+        due = self.settings.start * self.steps_per_decision <= self.locals["total_timesteps"]  # a validation in the budget
+        if not self.inline and due:
+            self._background().start_server()  # its imports (2 s) beside the first episodes, not at the first validation
 
     def _on_step(self) -> bool:
         self._collect(wait=False)
@@ -328,16 +351,26 @@ class ValidationCallback(BaseCallback):
                 warnings.warn(message, SimulationWarning, stacklevel=2)
             delays.append(float("nan") if isinstance(result, str) else float(result))
         delay = self.last_delay = float(np.mean(delays))
-        best = bool(delay < self.best_delay)  # False for NaN
+        lowest = bool(delay < self.best_delay)  # False for NaN
+        best = lowest or bool(delay <= self.best_delay + self.settings.tolerance * self.best_error)
+        if lowest:
+            self.best_delay, self.best_error = delay, standard_error(delays)
         if best:
-            self.best_delay = delay
             os.replace(folder / "model.zip", self.out_dir / BEST_MODEL)  # same folder: atomic
         shutil.rmtree(folder, ignore_errors=True)
         self._append(decisions, delay, delays, seconds, best)
         self.logger.record("validation/delay_mean", delay)
         self.logger.record("validation/best_delay_mean", self.best_delay)
         if self.announce is not None:
-            kept = ": the best so far, saved as best_model.zip" if best else f" (best {self.best_delay:.2f})"
+            if lowest:
+                kept = ": the lowest so far, saved as best_model.zip"
+            elif best:
+                kept = (
+                    f": within {self.settings.tolerance:g} standard error of the lowest ({self.best_delay:.2f} ± "
+                    f"{self.best_error:.2f}) and trained longer, saved as best_model.zip"
+                )
+            else:
+                kept = f" (lowest {self.best_delay:.2f})"
             self.announce(f"validation at {decisions} decisions: {delay:.2f} s/veh{kept}")
         return delay
 

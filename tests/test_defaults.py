@@ -42,9 +42,9 @@ def read_features(model: MADDPG, agent: int) -> set[int]:
 
 
 def neighbourhood(layout: AgentLayout, agent: int) -> set[int]:
-    """Its own observation, and its neighbours' observations and actions: what the docs say its critic reads."""
+    """Its own observation and action, and its neighbours' observations and actions: what the docs say its critic reads."""
     offsets = np.cumsum([layout.obs_dim, *layout.n_actions])
-    features = set(range(layout.obs_dim)[layout.obs_slices[agent]])
+    features = set(range(layout.obs_dim)[layout.obs_slices[agent]]) | set(range(offsets[agent], offsets[agent + 1]))
     for j in layout.neighbours[agent]:
         features |= set(range(layout.obs_dim)[layout.obs_slices[j]]) | set(range(offsets[j], offsets[j + 1]))
     return features
@@ -58,7 +58,7 @@ def test_grid4x4s_sixteen_alike_lights_share_one_actor_and_each_critic_reads_its
     assert sorted(len(near) for near in layout.neighbours) == [2] * 4 + [3] * 8 + [4] * 4  # corners, edges, centre
     for agent in range(16):
         assert read_features(model, agent) == neighbourhood(layout, agent)
-    assert model.policy.critic.head[-1].weight.shape[-1] == 8  # one value per own phase
+    assert not model.policy.own_action_head and model.policy.critic.head[-1].weight.shape[-1] == 1  # Q(x, a): one value
     assert model.train_freq.frequency == 4  # 16 lights: a gradient step every 4 decisions
 
 
@@ -70,8 +70,8 @@ def test_ingolstadt7s_unlike_lights_keep_their_own_actors_and_a_lone_light_reads
     for agent in range(layout.n_agents):
         assert read_features(model, agent) == neighbourhood(layout, agent)
     lone = [i for i, near in enumerate(layout.neighbours) if not near]
-    assert lone and all(read_features(model, i) == set(range(layout.obs_dim)[layout.obs_slices[i]]) for i in lone)
-    assert model.policy.critic.head[-1].weight.shape[-1] == max(layout.n_actions)
+    assert lone and all(read_features(model, i) == neighbourhood(layout, i) for i in lone)  # its own observation and action
+    assert model.policy.critic.head[-1].weight.shape[-1] == 1  # the own action is an input, as the others'
     assert model.train_freq.frequency == 4  # 7 lights
 
 

@@ -16,16 +16,19 @@ import pytest
 import torch as th
 import yaml
 from conftest import killed_at_the_second_checkpoint, torch_on_one_thread
+from stable_baselines3.common.logger import configure
 
 from sb3_maddpg import checkpoint
 from sb3_maddpg import compare as cmp
 from sb3_maddpg import config as cfg
 from sb3_maddpg.common.processes import LocalPool
+from sb3_maddpg.envs import make_env
 from sb3_maddpg.envs.errors import SimulationWarning
+from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation import evaluate
 from sb3_maddpg.maddpg import MADDPG
 from sb3_maddpg.training import train
-from sb3_maddpg.validation import validation_seconds
+from sb3_maddpg.validation import BEST_MODEL, ValidationCallback, standard_error, validation_seconds
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
 
@@ -100,7 +103,9 @@ def test_validation_in_the_background_scores_as_in_the_training_process(tmp_path
     assert not list(background.glob(".validation-*"))  # every snapshot removed
 
 
-def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, Path]) -> None:
+def test_validation_keeps_the_latest_policy_within_a_standard_error_of_the_lowest_held_out_delay(
+    runs: tuple[Path, Path],
+) -> None:
     validated, _ = runs
     table = rows(validated / "validation.csv")
     assert [int(r["timesteps"]) for r in table] == list(range(2 * EPISODE, TOTAL + 1, EPISODE))
@@ -109,9 +114,15 @@ def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, 
         assert float(r["delay_mean"]) == pytest.approx((float(r["delay_100"]) + float(r["delay_101"])) / 2, rel=1e-12)
         assert float(r["seconds"]) > 0
     assert validation_seconds(validated) == pytest.approx(sum(float(r["seconds"]) for r in table))
-    # A row is flagged best when it beats every earlier one; best_model.zip is the last flagged row's policy.
+    # A row is flagged best when it beats every earlier one, or lies within one standard error (over its two
+    # seeds) of the lowest earlier one; best_model.zip is the last flagged row's policy.
+    expected, lowest, error = [], float("inf"), 0.0
+    for r, d in zip(table, delays, strict=True):
+        expected.append(int(d < lowest or d <= lowest + error))
+        if d < lowest:
+            lowest, error = d, standard_error([float(r["delay_100"]), float(r["delay_101"])])
     flags = [int(r["best"]) for r in table]
-    assert flags == [int(d < min(delays[:i], default=float("inf"))) for i, d in enumerate(delays)]
+    assert flags == expected
     best = max(i for i, f in enumerate(flags) if f)
     # Played again here (libsumo; the validation ran through traci beside the training's libsumo),
     # best_model.zip scores exactly what its row recorded.
@@ -119,6 +130,45 @@ def test_validation_keeps_the_policy_of_lowest_held_out_delay(runs: tuple[Path, 
         again = evaluate(str(validated / "best_model.zip"), "tiny", seed=seed)["delay_mean"]
         assert again == float(table[best][f"delay_{seed}"])  # written in full precision
     assert (validated / "model.zip").is_file()
+
+
+def test_a_later_policy_within_the_tolerance_replaces_the_lowest_and_a_resumed_run_goes_on_from_it(tmp_path: Path) -> None:
+    """The one-standard-error rule on given scores (the runs above check it on played ones), and its resume."""
+    env = make_env("tiny", preset="resco")
+    said: list[str] = []
+    settings = cfg.ValidationSettings((100, 101), start=0, every=1, tolerance=1.0)
+
+    def callback() -> ValidationCallback:
+        made = ValidationCallback(settings, tmp_path, Network.of("tiny"), {}, announce=said.append)
+        model = MADDPG(env, seed=0)
+        model.set_logger(configure(None, []))  # as learn() sets one
+        made.init_callback(model)
+        return made
+
+    def record(made: ValidationCallback, decisions: int, delays: list[float]) -> None:
+        snapshot = tmp_path / f"candidate{decisions}"
+        snapshot.mkdir()
+        (snapshot / "model.zip").write_text(str(decisions))  # which candidate best_model.zip is
+        made._record(decisions, snapshot, delays, 0.0)
+
+    try:
+        first = callback()
+        record(first, 10, [20.0, 22.0])  # mean 21, standard error 1: the lowest
+        record(first, 20, [21.5, 22.3])  # 21.9, within 21 + 1: trained longer, kept
+        record(first, 30, [22.5, 23.5])  # 23: not
+        assert [r["best"] for r in rows(tmp_path / "validation.csv")] == ["1", "1", "0"]
+        assert (tmp_path / BEST_MODEL).read_text() == "20"
+        assert "within 1 standard error of the lowest (21.00 ± 1.00) and trained longer, saved as best_model.zip" in said[1]
+        resumed = callback()  # reads validation.csv back, as a resumed run
+        assert (resumed.best_delay, resumed.best_error) == (21.0, 1.0)
+        record(resumed, 40, [21.0, 22.9])  # 21.95: within the first row's tolerance
+        record(resumed, 50, [20.6, 20.8])  # 20.7: the lowest now, its standard error 0.1
+        record(resumed, 60, [20.7, 20.8])  # 20.75: within 20.7 + 0.1
+        record(resumed, 70, [21.0, 21.2])  # 21.1: within the first row's tolerance, not the new lowest's
+        assert [r["best"] for r in rows(tmp_path / "validation.csv")][3:] == ["1", "1", "1", "0"]
+        assert (tmp_path / BEST_MODEL).read_text() == "60"
+    finally:
+        env.close()
 
 
 def test_training_announces_itself_and_each_validation_with_its_delay(runs: tuple[Path, Path]) -> None:
@@ -152,6 +202,8 @@ def test_validation_changes_nothing_in_the_training(runs: tuple[Path, Path]) -> 
         ({"seeds": [1], "seed": [2]}, r"unknown key 'seed' in validation; did you mean 'seeds'\?"),
         ({"seeds": [1], "every": 0}, r"validation.every must be an integer >= 1"),
         ({"seeds": [1], "start": 1.5}, r"validation.start must be an integer >= 0"),
+        ({"seeds": [1], "tolerance": -1}, r"validation.tolerance must be a number >= 0 \(standard errors\), got -1"),
+        ({"seeds": [1], "tolerance": "one"}, r"validation.tolerance must be a number >= 0"),
         ([1, 2], r"validation must be dict"),
     ],
 )

@@ -16,9 +16,9 @@ command: 'python benchmarks/untuned.py --scenarios cologne8 --seeds 0,1,2 --jobs
   thread, with the settings of `sb3-maddpg train --scenario cologne8`; then DIR/cologne8/models/maddpg/seedS/best_model.zip'
 model_file: best_model.zip
 delay_mean:
-  0: 18.326104594330403
-  1: 18.798484848484847
-  2: 18.763206256109484
+  0: 18.411075268817207
+  1: 18.765039100684263
+  2: 18.30394916911046
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

@@ -17,9 +17,9 @@ command: 'python benchmarks/untuned.py --scenarios grid4x4 --seeds 0,1,2 --jobs 
   then DIR/grid4x4/models/maddpg/seedS/best_model.zip'
 model_file: best_model.zip
 delay_mean:
-  0: 32.1326883910387
-  1: 31.828411405295316
-  2: 31.782539035980992
+  0: 31.667298031228786
+  1: 32.97372708757637
+  2: 32.49033944331297
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

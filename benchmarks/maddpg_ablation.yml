@@ -1,4 +1,5 @@
 # The MADDPG ablation (docs/ablations.md): each entry changes one thing from Table 1 or from the entry it names.
+# Entries that validate keep the lowest validation (tolerance: 0), as they did when docs/ablations.md measured them.
 # 30 episodes of cologne8 (10800 decisions, 10 s steps), random actions for the first episode:
 #   sb3-maddpg train --scenario cologne8 --seed S -c benchmarks/maddpg_ablation.yml --config-key KEY --out runs/ablation/KEY-S
 #   sb3-maddpg evaluate --scenario cologne8 --controller runs/ablation/KEY-S/model.zip --seed S
@@ -44,6 +45,7 @@ lr-decay-validation:  # lr-decay, and the run keeps the policy with the lowest d
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 lr-decay-neighbours:  # lr-decay, and each critic reads only its own and its neighbouring lights' observations and actions
   learning_rate: lin_1e-3
@@ -56,6 +58,7 @@ lr-decay-neighbours-validation:  # lr-decay-neighbours, and the run keeps its be
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 lr-decay-explore:  # lr-decay, and epsilon-random actions per agent, 1 -> 0 over 80% of the run (as our IDQN)
   learning_rate: lin_1e-3
@@ -84,6 +87,7 @@ lr-decay-explore-neighbours-60ep:  # lr-decay-explore-neighbours over 60 episode
     seeds: [1000, 1001]
     start: 10800
     every: 720
+    tolerance: 0
 
 lr-decay-explore-neighbours-shared-actor:  # lr-decay-explore-neighbours, and same-shaped lights share one actor
   learning_rate: lin_1e-3
@@ -140,6 +144,7 @@ lr-decay-explore-neighbours-shared-actor-gamma-0.99-greedy-validation:  # the -g
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 lr-decay-explore-neighbours-shared-actor-gamma-0.99-greedy:  # the grid4x4 entry without validation
   learning_rate: lin_1e-3
@@ -165,6 +170,7 @@ grid4x4-entry-60ep:  # configs/maddpg.yml's grid4x4 entry over 60 episodes, vali
     seeds: [1000, 1001]
     start: 10800
     every: 720
+    tolerance: 0
 
 grid4x4-entry-constant-lr:  # configs/maddpg.yml's grid4x4 entry with Table 1's constant learning rate (1e-3), no validation
   learning_rate: !!float 1e-3
@@ -207,6 +213,7 @@ lr-decay-explore-neighbours-validation:  # lr-decay-explore-neighbours, and the 
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 grid4x4-entry-shared-slot-critic-256:  # grid4x4-entry-shared-slot-critic with a larger critic (256, 256): the one critic learns all 16 lights' values
   learning_rate: lin_1e-3
@@ -272,6 +279,7 @@ lr-decay-explore-neighbours-detection-200-huber-validation:  # the ingolstadt21 
     seeds: [1000, 1001]
     start: 3600
     every: 720
+    tolerance: 0
 
 grid4x4-entry-expected-gradient:  # configs/maddpg.yml's grid4x4 entry, the actors following the exact gradient of their expected Q over every phase (actor_update.gradient: expected)
   learning_rate: lin_1e-3
@@ -288,6 +296,7 @@ grid4x4-entry-expected-gradient:  # configs/maddpg.yml's grid4x4 entry, the acto
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 ingolstadt21-entry-expected-gradient:  # configs/maddpg.yml's ingolstadt21 entry, the actors following the exact gradient of their expected Q over every phase
   learning_rate: lin_1e-3
@@ -304,6 +313,7 @@ ingolstadt21-entry-expected-gradient:  # configs/maddpg.yml's ingolstadt21 entry
     seeds: [1000, 1001]
     start: 3600
     every: 720
+    tolerance: 0
 
 grid4x4-entry-critic-128-validation:  # configs/maddpg.yml's grid4x4 entry with wider neighbourhood critics (128, 128)
   learning_rate: lin_1e-3
@@ -318,6 +328,7 @@ grid4x4-entry-critic-128-validation:  # configs/maddpg.yml's grid4x4 entry with 
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 cologne8-entry-expected-gradient:  # configs/maddpg.yml's cologne8 entry (lr-decay-neighbours-validation), the actors trained on the exact gradient of their expected Q over their phases
   learning_rate: lin_1e-3
@@ -328,6 +339,7 @@ cologne8-entry-expected-gradient:  # configs/maddpg.yml's cologne8 entry (lr-dec
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 grid4x4-entry-own-action-head:  # configs/maddpg.yml's grid4x4 entry, each critic giving one value per own phase (own_action_head) instead of reading its own action
   learning_rate: lin_1e-3
@@ -342,6 +354,7 @@ grid4x4-entry-own-action-head:  # configs/maddpg.yml's grid4x4 entry, each criti
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 grid4x4-entry-own-action-head-expected-gradient:  # grid4x4-entry-own-action-head, the actors following the exact gradient of their expected Q
   learning_rate: lin_1e-3
@@ -358,6 +371,7 @@ grid4x4-entry-own-action-head-expected-gradient:  # grid4x4-entry-own-action-hea
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 grid4x4-entry-others-current-actions:  # configs/maddpg.yml's grid4x4 entry, the others playing their current actors' greedy actions in each actor's loss (actor_update.other_actions: policy)
   learning_rate: lin_1e-3
@@ -375,6 +389,7 @@ grid4x4-entry-others-current-actions:  # configs/maddpg.yml's grid4x4 entry, the
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 grid4x4-entry-buffer-6250:  # configs/maddpg.yml's grid4x4 entry, the replay buffer holding the last 6,250 decisions (about 17 episodes, as our IDQN's 100,000 light transitions)
   learning_rate: lin_1e-3
@@ -392,6 +407,7 @@ grid4x4-entry-buffer-6250:  # configs/maddpg.yml's grid4x4 entry, the replay buf
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 cologne8-entry-own-action-head:  # configs/maddpg.yml's cologne8 entry, each critic giving one value per own phase (own_action_head)
   learning_rate: lin_1e-3
@@ -402,6 +418,7 @@ cologne8-entry-own-action-head:  # configs/maddpg.yml's cologne8 entry, each cri
     seeds: [1000, 1001]
     start: 3600
     every: 360
+    tolerance: 0
 
 ingolstadt21-entry-own-action-head:  # configs/maddpg.yml's ingolstadt21 entry, each critic giving one value per own phase (own_action_head)
   learning_rate: lin_1e-3
@@ -418,6 +435,7 @@ ingolstadt21-entry-own-action-head:  # configs/maddpg.yml's ingolstadt21 entry, 
     seeds: [1000, 1001]
     start: 3600
     every: 720
+    tolerance: 0
 
 grid4x4-entry-own-action-head-60ep:  # configs/maddpg.yml's grid4x4 entry over 60 episodes, validating every second episode of the second half
   n_timesteps: 21600
@@ -435,6 +453,7 @@ grid4x4-entry-own-action-head-60ep:  # configs/maddpg.yml's grid4x4 entry over 6
     seeds: [1000, 1001]
     start: 10800
     every: 720
+    tolerance: 0
 
 grid4x4-entry-own-action-head-100ep:  # configs/maddpg.yml's grid4x4 entry over 100 episodes (the issue's limit), validating every second episode of the second half
   n_timesteps: 36000
@@ -452,3 +471,4 @@ grid4x4-entry-own-action-head-100ep:  # configs/maddpg.yml's grid4x4 entry over 
     seeds: [1000, 1001]
     start: 18000
     every: 720
+    tolerance: 0

@@ -1,15 +1,16 @@
 """MADDPG's update on a shipped entry's networks: the current kernels against the ones before, side by side.
 
-The update of grid4x4's entry (16 lights, neighbourhood critics with an own-action head, one shared
-actor, the exact expected gradient) and of cologne8's (8 lights, separate actors) at batch 512, on a
-replay buffer filled by playing the network. ``before`` is the same model with the faster paths
-turned off: critics that multiply the whole joint input under a mask (instead of only what they
-read), stacked layers that copy a shared network's weights once per agent and add their bias in a
-pass of its own (instead of a view of the weights and the bias inside the matmul), and Adam without
-its fused kernel. Both start from the same weights and draw the same batches; the script
-prints the milliseconds per update for each thread count, the speed-up, and the largest difference
-between the two models' critic gradients in one update from the same weights and batch, relative to
-the largest gradient (``tests/test_maddpg_update.py`` holds the updates to the reference within 1e-5).
+The update of grid4x4's entry as docs/speed.md measured it (16 lights, neighbourhood critics with an
+own-action head, which the default has since dropped, one shared actor, the exact expected gradient) and
+of cologne8's (8 lights, separate actors) at batch 512, on a replay buffer filled by playing the
+network. ``before`` is the same model with the faster paths turned off: critics that multiply the whole
+joint input under a mask (instead of only what they read), stacked layers that copy a shared network's
+weights once per agent and add their bias in a pass of its own (instead of a view of the weights and the
+bias inside the matmul), and Adam without its fused kernel. Both start from the same weights and draw
+the same batches; the script prints the milliseconds per update for each thread count, the speed-up, and
+the largest difference between the two models' critic gradients in one update from the same weights and
+batch, relative to the largest gradient (``tests/test_maddpg_update.py`` holds the updates to the
+reference within 1e-5).
 
     python benchmarks/update_speedup.py [--scenarios grid4x4,cologne8] [--threads 1 2] [--updates 30] [--busy N]
 """
@@ -30,7 +31,7 @@ from sb3_maddpg import make_env
 from sb3_maddpg.common.torch_layers import StackedLinear
 from sb3_maddpg.maddpg import MADDPG, critic_inputs
 
-ENTRIES = {  # the policy settings of configs/maddpg.yml's entries
+ENTRIES = {  # the entries' policy settings when docs/speed.md measured them (own-action heads, since dropped)
     "grid4x4": dict(critic_input="neighbours", share_actor=True, own_action_head=True),
     "cologne8": dict(critic_input="neighbours", own_action_head=True),
 }

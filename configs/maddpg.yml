@@ -13,8 +13,8 @@
 # gradient of their expected Q over their phases. Random actions fall from 1 to 0 over 80% of the run (the
 # first policies would jam the network), the critics fit the TD error with the Huber loss (a jam's
 # TD errors are huge), and from episode 10 on every second episode's policy plays four held-out SUMO
-# seeds; the run keeps the best as best_model.zip. 30 episodes of 360 decisions (10 s). A gradient step
-# trains every light's critic and actor, so its cost grows with the lights: `train_freq: auto` takes one
+# seeds; the run keeps the best as best_model.zip (or a later policy within one standard error of
+# it). 30 episodes of 360 decisions (10 s). A gradient step trains every light's critic and actor, so its cost grows with the lights: `train_freq: auto` takes one
 # step per decision for 1-2 lights, every 2 for 3-4, 3 for 5-6, 4 from 7 on.
 default:
   n_timesteps: 10800
@@ -130,3 +130,4 @@ sb3_maddpg/ingolstadt21-v0:
     seeds: [1000, 1001]
     start: 3600
     every: 720
+    tolerance: 0  # the lowest, as its shipped policies were picked

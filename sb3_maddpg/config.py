@@ -113,6 +113,7 @@ class ValidationSettings:
     :param tolerance: standard errors (of the mean over the seeds) by which a later policy's mean delay may
         exceed the lowest one and still replace it as ``best_model.zip``: of two policies that the seeds
         cannot tell apart, the run keeps the one trained longer (the one-standard-error rule); 0: the lowest
+        (with one seed the standard error is 0: the lowest, a tie going to the later policy)
     """
 
     seeds: tuple[int, ...]

@@ -217,7 +217,10 @@ class ValidationCallback(BaseCallback):
             if not np.isnan(delays).all():
                 lowest = rows[int(np.nanargmin(delays))]
                 self.best_delay = float(lowest["delay_mean"])
-                self.best_error = standard_error([float(lowest[f"delay_{s}"]) for s in self.settings.seeds])
+                try:
+                    self.best_error = standard_error([float(lowest[f"delay_{s}"]) for s in self.settings.seeds])
+                except (KeyError, ValueError):  # a row of other seeds than these: the lowest alone counts
+                    self.best_error = 0.0
             self._last = int(rows[-1]["timesteps"])
             self._next = max(self.settings.start, self._last + self.settings.every)
 
@@ -352,7 +355,8 @@ class ValidationCallback(BaseCallback):
             delays.append(float("nan") if isinstance(result, str) else float(result))
         delay = self.last_delay = float(np.mean(delays))
         lowest = bool(delay < self.best_delay)  # False for NaN
-        best = lowest or bool(delay <= self.best_delay + self.settings.tolerance * self.best_error)
+        tolerance = self.settings.tolerance
+        best = lowest or bool(tolerance > 0 and delay <= self.best_delay + tolerance * self.best_error)
         if lowest:
             self.best_delay, self.best_error = delay, standard_error(delays)
         if best:

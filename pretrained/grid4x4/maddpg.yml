@@ -14,6 +14,8 @@ scenario_settings:
 command: 'python benchmarks/untuned.py --scenarios grid4x4 --seeds 0,1,2 --jobs 2
   --out DIR (36,000 decisions): compare --config-key default, each training in a worker
   on one torch thread, with the settings of `sb3-maddpg train --scenario grid4x4`;
+  seed 2 by `sb3-maddpg train --scenario grid4x4 --config-key default --timesteps
+  36000 --seed 2 --threads 1 --out DIR/grid4x4/models/maddpg/seed2`, the same training;
   then DIR/grid4x4/models/maddpg/seedS/best_model.zip'
 model_file: best_model.zip
 delay_mean:

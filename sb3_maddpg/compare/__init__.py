@@ -49,8 +49,9 @@ Rules of the comparison:
   that do not match, above).
 - **Best models**: with ``load_best`` (rl-zoo's ``--load-best``), a learner whose configuration
   validates (a ``validation`` entry, :mod:`sb3_maddpg.validation`) is evaluated by the run's
-  ``best_model.zip``, the policy of lowest delay on held-out seeds; the others by ``model.zip``, the
-  final policy. Each evaluation records the model file it played; switching re-evaluates.
+  ``best_model.zip``, the policy of lowest delay on held-out seeds (or a later one within a standard
+  error); the others by ``model.zip``, the final policy. Each evaluation records the model file it
+  played; switching re-evaluates.
 - **Per light**: the heat-map sets fixed-time against the learner of lowest mean delay (without a
   learner that finished, the other controller of lowest mean delay), over the seeds of the table.
   Evaluations from before emissions and per-light figures were recorded are reused as they are: their

@@ -10,12 +10,13 @@
 # and what it was measured on). What it derives from the network: lights of the same shape (lanes
 # and phases) share one actor; each light's critic reads its own and its neighbouring lights'
 # observations and actions (its own action an input like the others'); the actors follow the exact
-# gradient of their expected Q over their phases. Random actions fall from 1 to 0 over 80% of the run (the
-# first policies would jam the network), the critics fit the TD error with the Huber loss (a jam's
-# TD errors are huge), and from episode 10 on every second episode's policy plays four held-out SUMO
-# seeds; the run keeps the best as best_model.zip (or a later policy within one standard error of
-# it). 30 episodes of 360 decisions (10 s). A gradient step trains every light's critic and actor, so its cost grows with the lights: `train_freq: auto` takes one
-# step per decision for 1-2 lights, every 2 for 3-4, 3 for 5-6, 4 from 7 on.
+# gradient of their expected Q over their phases. Random actions fall from 1 to 0 over 80% of the run
+# (the first policies would jam the network), the critics fit the TD error with the Huber loss (a
+# jam's TD errors are huge), and from episode 10 on every second episode's policy plays four held-out
+# SUMO seeds; the run keeps the best as best_model.zip (or a later policy within one standard error
+# of it). 30 episodes of 360 decisions (10 s). A gradient step trains every light's critic and actor,
+# so its cost grows with the lights: `train_freq: auto` takes one step per decision for 1-2 lights,
+# every 2 for 3-4, 3 for 5-6, 4 from 7 on.
 default:
   n_timesteps: 10800
   policy: MlpPolicy

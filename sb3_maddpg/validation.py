@@ -370,7 +370,7 @@ class ValidationCallback(BaseCallback):
                 kept = ": the lowest so far, saved as best_model.zip"
             elif best:
                 kept = (
-                    f": within {self.settings.tolerance:g} standard error of the lowest ({self.best_delay:.2f} ± "
+                    f": within {tolerance:g} standard error of the lowest ({self.best_delay:.2f} ± "
                     f"{self.best_error:.2f}) and trained longer, saved as best_model.zip"
                 )
             else:

@@ -14,6 +14,10 @@ validation at most 10% of a run; cologne8's 30 episodes in 3 minutes; grid4x4's 
 
     python benchmarks/train_speed.py --scenario cologne8 --episodes 30
     python benchmarks/train_speed.py --scenario grid4x4 --episodes 5 --algos idqn,maddpg
+
+``--repeats N`` runs the learners N rounds, one after another (each round in the same order), and
+prints each figure's median; the ratios are taken within each round, where the runs are side by side,
+and their medians printed with every round's.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 from sb3_maddpg.algos import default_config_file
@@ -103,36 +108,55 @@ def main() -> None:
     parser.add_argument(
         "--settle", type=float, default=240, help="most seconds to wait for the load to settle before each run (default 240)"
     )
+    parser.add_argument(
+        "--repeats", type=int, default=1, help="rounds of the runs, one after another; the table takes each figure's median"
+    )
     args = parser.parse_args()
     algos = [a.strip() for a in args.algos.split(",") if a.strip()]
     decisions = args.episodes * episode_decisions(args.scenario)
+    plain = "maddpg" in algos and not args.no_plain  # what validation adds, all told (its process competes for the cores)
+    names = [*algos, *(["maddpg-plain"] if plain else [])]
+    rounds: list[dict[str, dict[str, float]]] = []
     with tempfile.TemporaryDirectory(prefix="train-speed-") as tmp:
         root = Path(args.out) if args.out else Path(tmp)
         root.mkdir(parents=True, exist_ok=True)
-        results = {}
-        for algo in algos:
-            settle(args.settle)
-            results[algo] = timed_training(algo, args.scenario, decisions, root / algo)
-            print(f"{algo}: {results[algo]['wall']:.1f} s, {results[algo]['threads']} threads", file=sys.stderr, flush=True)
-        plain = None
-        if "maddpg" in algos and not args.no_plain:  # what validation adds, all told (its process competes for the cores)
-            config = without_validation("maddpg", args.scenario, root / "maddpg-plain.yml")
-            settle(args.settle)
-            plain = timed_training("maddpg", args.scenario, decisions, root / "maddpg-plain", config)
-            print(f"maddpg without validation: {plain['wall']:.1f} s, {plain['threads']} threads", file=sys.stderr, flush=True)
-    print(f"{args.scenario}: {args.episodes} episodes ({decisions} decisions) per learner, shipped configs, one after another")
+        config = without_validation("maddpg", args.scenario, root / "maddpg-plain.yml") if plain else None
+        for round_ in range(args.repeats):
+            results = {}
+            for name in names:
+                settle(args.settle)
+                algo, given = ("maddpg", config) if name == "maddpg-plain" else (name, None)
+                folder = root / (name if args.repeats == 1 else f"{name}-{round_}")
+                results[name] = timed_training(algo, args.scenario, decisions, folder, given)
+                done = results[name]
+                print(f"{name}: {done['wall']:.1f} s, {done['threads']} threads", file=sys.stderr, flush=True)
+            rounds.append(results)
+    median = {name: {key: float(np.median([r[name][key] for r in rounds])) for key in rounds[0][name]} for name in names}
+    times = "" if args.repeats == 1 else f", {args.repeats} rounds (each figure the median over the rounds)"
+    print(f"{args.scenario}: {args.episodes} episodes ({decisions} decisions) per learner, shipped configs", end="")
+    print(f", one after another{times}")
     print(f"{'learner':<8} {'train s/ep':>10} {'valid. s':>9} {'valid. %':>9} {'decisions/s':>12} {'run s':>8} {'threads':>8}")
-    for algo, r in results.items():
+    for algo in algos:
+        r = median[algo]
         training = r["wall"] - r["validation"]
         print(
             f"{algo:<8} {training / max(r['episodes'], 1):>10.2f} {r['validation']:>9.1f} "
-            f"{100 * r['validation'] / r['wall']:>8.1f}% {decisions / training:>12.1f} {r['wall']:>8.1f} {r['threads']!s:>8}"
+            f"{100 * r['validation'] / r['wall']:>8.1f}% {decisions / training:>12.1f} {r['wall']:>8.1f} {r['threads']:>8g}"
         )
-    if plain is not None:
-        added = results["maddpg"]["wall"] / plain["wall"] - 1
-        print(f"maddpg without its validation: {plain['wall']:.1f} s: validation adds {100 * added:.1f}% to the run")
-    if "maddpg" in results and "idqn" in results:
-        print(f"MADDPG / IDQN wall time (validation included): {results['maddpg']['wall'] / results['idqn']['wall']:.2f}")
+    # The ratios of runs side by side in each round (the machine's speed drifts between rounds), then their medians.
+    ratios = {}
+    if plain:
+        ratios["validation adds to MADDPG's run (against its run without validation)"] = [
+            r["maddpg"]["wall"] / r["maddpg-plain"]["wall"] - 1 for r in rounds
+        ]
+    if "maddpg" in algos and "idqn" in algos:
+        ratios["MADDPG / IDQN wall time (validation included)"] = [r["maddpg"]["wall"] / r["idqn"]["wall"] for r in rounds]
+    for what, values in ratios.items():
+        percent = what.startswith("validation")
+        shown = ", ".join(f"{100 * v:.1f}%" if percent else f"{v:.2f}" for v in values)
+        value = float(np.median(values))
+        rounds_shown = f" (rounds: {shown})" if len(values) > 1 else ""
+        print((f"{what}: {100 * value:.1f}%" if percent else f"{what}: {value:.2f}") + rounds_shown)
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ from sb3_maddpg.checkpoint import (
     latest_checkpoint,
 )
 from sb3_maddpg.common.checks import check_seed, device_problem
+from sb3_maddpg.common.memory import reuse_freed_memory
 from sb3_maddpg.common.threads import apply_threads, check_threads, given_threads
 from sb3_maddpg.common.utils import copy_atomic, write_atomic
 from sb3_maddpg.divergence import CHECK_EVERY, StopOnDivergence, check_finite
@@ -182,6 +183,7 @@ def train(
     else:
         curve = LearningCurveCallback(curve_path, per_decision, checkpoint.episodes, checkpoint.state["elapsed"], net.label)
     validator: ValidationCallback | None = None
+    reuse_freed_memory()  # every learner's updates (MADDPG's learn() sets it as well)
     try:
         check_buffer_memory(hyperparams.get("buffer_size", default_value(algo_class, "buffer_size")), venv, start.where)
         with folder.locked():  # after the env: bad input leaves no run folder

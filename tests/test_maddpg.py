@@ -116,6 +116,18 @@ def test_decentralized_execution():
     np.testing.assert_array_equal(actions[:, [0, 2]], new_actions[:, [0, 2]])
 
 
+def test_predict_plays_the_running_statistics_whoever_set_the_mode_before():
+    env = CueMatchingEnv(**HETEROGENEOUS)
+    model = MADDPG(env, seed=0, **FAST).learn(400)
+    obs = np.random.default_rng(0).random((64, env.observation_space.shape[0])).astype(np.float32)
+    expected, _ = model.predict(obs, deterministic=True)
+    for module in (model.policy, model.policy.actor, model.policy.critic):  # a user's train(True) on any part
+        module.train(True)
+        actions, _ = model.predict(obs, deterministic=True)
+        np.testing.assert_array_equal(actions, expected)
+        assert not model.policy.training and not model.policy.actor.training and not model.policy.critic.training
+
+
 def test_save_load_round_trip(tmp_path):
     env = CueMatchingEnv(**HETEROGENEOUS)
     model = MADDPG(env, seed=0, n_sub_policies=2, policy_kwargs=dict(share_critic=True), **FAST).learn(300)

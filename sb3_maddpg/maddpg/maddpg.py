@@ -22,6 +22,7 @@ from stable_baselines3.common.utils import LinearSchedule, get_parameters_by_nam
 
 from sb3_maddpg.common.agent_layout import AgentLayout, get_agent_layout
 from sb3_maddpg.common.buffers import MultiAgentReplayBuffer, MultiAgentReplayBufferSamples
+from sb3_maddpg.common.memory import reuse_freed_memory
 from sb3_maddpg.common.torch_layers import clip_grad_norm_per_network
 from sb3_maddpg.maddpg.critic_inputs import critic_input_class
 from sb3_maddpg.maddpg.model_file import check_saved_spaces, incomplete_model, saved_data
@@ -286,6 +287,7 @@ class MADDPG(OffPolicyAlgorithm):
         tb_log_name: str = "run",
         progress_bar: bool = False,
     ) -> tuple[int, Any]:
+        reuse_freed_memory()  # the updates' large temporaries keep their pages (sb3_maddpg.common.memory)
         new_episodes = reset_num_timesteps or self._last_obs is None
         result = super()._setup_learn(total_timesteps, callback, reset_num_timesteps, tb_log_name, progress_bar)
         if new_episodes or self._sub_policies is None or len(self._sub_policies) != self.n_envs:

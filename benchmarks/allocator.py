@@ -2,9 +2,10 @@
 
 Each measurement is a fresh process that fills the default's replay buffer by playing the network
 (400 decisions, no update yet) and times ``--updates`` updates of its networks (every critic and
-actor at batch 512, the targets); ``GLIBC_TUNABLES`` set (empty) in the environment keeps glibc's
-defaults, as a user's own allocator settings do. The two kinds alternate ``--repeats`` times per
-scenario and thread count, and the script prints their medians and the ratio.
+actor at batch 512, the targets); ``SB3_MADDPG_KEEP_ALLOCATOR=1`` in its environment keeps glibc's
+defaults. The two kinds run in pairs, ``--repeats`` pairs per scenario and thread count, the first of
+a pair alternating (ABBA...); the script prints each kind's median and the median of the pairs'
+speed-ups.
 
     python benchmarks/allocator.py --scenarios grid4x4,cologne8 --threads 1 2
 """
@@ -19,6 +20,8 @@ import time
 
 import numpy as np
 
+from sb3_maddpg.common.memory import KEEP
+
 CHILD = """
 import sys, time, numpy as np, torch as th
 from sb3_maddpg import MADDPG, make_env
@@ -26,7 +29,7 @@ from sb3_maddpg.common.memory import reuse_freed_memory
 scenario, threads, updates = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 th.set_num_threads(threads)
 env = make_env(scenario)
-# the default entry's networks (configs/maddpg.yml) with one step per decision until the buffer holds 400
+# the default entry's networks and actor gradient (configs/maddpg.yml), the buffer filled by 400 decisions
 kwargs = dict(critic_input="neighbours", share_actor=True, own_action_head=False)
 model = MADDPG(env, learning_starts=400, seed=0, actor_update=dict(gradient="expected"), policy_kwargs=kwargs)
 model.learn(400)
@@ -44,11 +47,11 @@ def timed(scenario: str, threads: int, updates: int, package: bool) -> float:
     :param scenario: the catalogue scenario
     :param threads: torch's threads
     :param updates: timed updates
-    :param package: the package's settings (else ``GLIBC_TUNABLES`` keeps glibc's)
+    :param package: the package's settings (else ``SB3_MADDPG_KEEP_ALLOCATOR`` keeps glibc's)
     """
-    env = {k: v for k, v in os.environ.items() if k != "GLIBC_TUNABLES"}
+    env = {k: v for k, v in os.environ.items() if k != KEEP}
     if not package:
-        env["GLIBC_TUNABLES"] = ""
+        env[KEEP] = "1"
     command = [sys.executable, "-c", CHILD, scenario, str(threads), str(updates)]
     done = subprocess.run(command, capture_output=True, text=True, env=env, check=True)
     ms, took = done.stdout.split()[-2:]
@@ -69,12 +72,13 @@ def main() -> None:
     for scenario in args.scenarios.split(","):
         for threads in args.threads:
             times: dict[bool, list[float]] = {False: [], True: []}
-            for _ in range(args.repeats):
-                for package in (False, True):
+            for pair in range(args.repeats):
+                for package in (False, True) if pair % 2 == 0 else (True, False):
                     times[package].append(timed(scenario, threads, args.updates, package))
             glibc, package = float(np.median(times[False])), float(np.median(times[True]))
-            print(f"{scenario:<9} {threads:>7} {glibc:>9.1f} {package:>11.1f} {glibc / package:>8.2f}x")
-    print(f"({args.repeats} processes of each kind, medians; {time.perf_counter() - start:.0f} s)")
+            speedup = float(np.median(np.array(times[False]) / np.array(times[True])))
+            print(f"{scenario:<9} {threads:>7} {glibc:>9.1f} {package:>11.1f} {speedup:>8.2f}x")
+    print(f"({args.repeats} pairs of processes, medians; {time.perf_counter() - start:.0f} s)")
 
 
 if __name__ == "__main__":

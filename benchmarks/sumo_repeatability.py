@@ -3,7 +3,8 @@
 Each run is a fresh Python process that plays two simulations of a catalogue network one after the
 other through libsumo (SUMO seeds 11 and 22; every light set to one of its program's states, drawn
 from a seeded generator, every 10 s) and hashes every vehicle's lane position after each decision.
-The script prints how many runs ended with each hash: one line when SUMO repeats itself.
+The script prints how many runs ended with each pair of hashes (the first simulation's, the
+second's): one line when SUMO repeats itself.
 ``--torch`` imports torch in the runs first, as a training process does.
 
     python benchmarks/sumo_repeatability.py --runs 8
@@ -37,15 +38,16 @@ def sumo_args(scenario: str) -> list[str]:
 
 
 def play(args: list[str]) -> str:
-    """Play the two simulations in this process and return the hash of their vehicles' positions.
+    """Play the two simulations in this process; the hashes of their vehicles' positions, one per simulation.
 
     :param args: SUMO's command line, without its seed
     """
     import libsumo
 
     end = float(args[args.index("--end") + 1])
-    rng, digest = random.Random(0), hashlib.sha256()
+    rng, hashes = random.Random(0), []
     for seed in SEEDS:
+        digest = hashlib.sha256()
         libsumo.start([*args, "--seed", str(seed)])
         lights = libsumo.trafficlight.getIDList()
         states = {t: [p.state for p in libsumo.trafficlight.getAllProgramLogics(t)[0].phases] for t in lights}
@@ -56,25 +58,29 @@ def play(args: list[str]) -> str:
             positions = ";".join(f"{v}:{libsumo.vehicle.getLanePosition(v):.3f}" for v in libsumo.vehicle.getIDList())
             digest.update(positions.encode())
         libsumo.close()
-    return digest.hexdigest()[:12]
+        hashes.append(digest.hexdigest()[:12])
+    return " ".join(hashes)
 
 
 def main() -> None:
+    if sys.argv[1:2] == ["--play"]:  # one run: --play [--torch] SUMO's command line
+        if sys.argv[2:3] == ["--torch"]:
+            import torch  # noqa: F401  (what is measured: its import alone)
+        print(play(sys.argv[3 if sys.argv[2:3] == ["--torch"] else 2 :]))
+        return
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="cologne1", help="a RESCO network (default cologne1)")
     parser.add_argument("--runs", type=int, default=8, help="fresh processes (default 8)")
     parser.add_argument("--torch", action="store_true", help="import torch in each run first")
-    parser.add_argument("--play", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)  # one run of this SUMO command line
     args = parser.parse_args()
-    if args.play:
-        if args.torch:
-            import torch  # noqa: F401  (what is measured: its import alone)
-        print(play(args.play))
-        return
-    command = [sys.executable, __file__, *(["--torch"] if args.torch else []), "--play", *sumo_args(args.scenario)]
-    runs = (subprocess.run(command, check=True, capture_output=True, text=True).stdout.strip() for _ in range(args.runs))
-    outcomes = collections.Counter(runs)
-    print(f"{args.scenario}, {args.runs} runs{' with torch imported' if args.torch else ''}:")
+    command = [sys.executable, __file__, "--play", *(["--torch"] if args.torch else []), *sumo_args(args.scenario)]
+    outcomes: collections.Counter[str] = collections.Counter()
+    for _ in range(args.runs):
+        done = subprocess.run(command, capture_output=True, text=True)
+        if done.returncode != 0:
+            sys.exit(f"a run failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
+        outcomes[done.stdout.strip()] += 1
+    print(f"{args.scenario}, {args.runs} runs{' with torch imported' if args.torch else ''} (first simulation, second):")
     for outcome, count in outcomes.most_common():
         print(f"  {count} x {outcome}")
 

@@ -98,6 +98,12 @@ def timed_training(algo: str, scenario: str, decisions: int, out: Path, config: 
     return {"wall": wall, "validation": validation_seconds(out), "episodes": episodes, "threads": threads}
 
 
+def _figures(run: dict[str, float], decisions: int) -> list[float]:
+    """One run's table row: training s/episode, validation s, validation %, decisions/s, run s."""
+    training, validation = run["wall"] - run["validation"], run["validation"]
+    return [training / max(run["episodes"], 1), validation, 100 * validation / run["wall"], decisions / training, run["wall"]]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="cologne8", help="catalogue scenario (default cologne8)")
@@ -112,6 +118,8 @@ def main() -> None:
         "--repeats", type=int, default=1, help="rounds of the runs, one after another; the table takes each figure's median"
     )
     args = parser.parse_args()
+    if args.repeats < 1:
+        parser.error(f"--repeats must be at least 1, got {args.repeats}")
     algos = [a.strip() for a in args.algos.split(",") if a.strip()]
     decisions = args.episodes * episode_decisions(args.scenario)
     plain = "maddpg" in algos and not args.no_plain  # what validation adds, all told (its process competes for the cores)
@@ -131,18 +139,20 @@ def main() -> None:
                 done = results[name]
                 print(f"{name}: {done['wall']:.1f} s, {done['threads']} threads", file=sys.stderr, flush=True)
             rounds.append(results)
-    median = {name: {key: float(np.median([r[name][key] for r in rounds])) for key in rounds[0][name]} for name in names}
-    times = "" if args.repeats == 1 else f", {args.repeats} rounds (each figure the median over the rounds)"
+    times = "" if args.repeats == 1 else f", {args.repeats} rounds (each figure the median of the rounds')"
     print(f"{args.scenario}: {args.episodes} episodes ({decisions} decisions) per learner, shipped configs", end="")
     print(f", one after another{times}")
     print(f"{'learner':<8} {'train s/ep':>10} {'valid. s':>9} {'valid. %':>9} {'decisions/s':>12} {'run s':>8} {'threads':>8}")
     for algo in algos:
-        r = median[algo]
-        training = r["wall"] - r["validation"]
+        figures = np.median([_figures(r[algo], decisions) for r in rounds], axis=0)
+        threads = "/".join(str(t) for t in sorted({r[algo]["threads"] for r in rounds}))
         print(
-            f"{algo:<8} {training / max(r['episodes'], 1):>10.2f} {r['validation']:>9.1f} "
-            f"{100 * r['validation'] / r['wall']:>8.1f}% {decisions / training:>12.1f} {r['wall']:>8.1f} {r['threads']:>8g}"
+            f"{algo:<8} {figures[0]:>10.2f} {figures[1]:>9.1f} {figures[2]:>8.1f}% {figures[3]:>12.1f} {figures[4]:>8.1f} "
+            f"{threads:>8}"
         )
+    if plain:
+        wall = float(np.median([r["maddpg-plain"]["wall"] for r in rounds]))
+        print(f"maddpg without its validation: {wall:.1f} s")
     # The ratios of runs side by side in each round (the machine's speed drifts between rounds), then their medians.
     ratios = {}
     if plain:

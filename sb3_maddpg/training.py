@@ -94,6 +94,9 @@ def train(
     retraces the uninterrupted one when the checkpoint fell on an episode end; a new seed for the
     shared baselines, whose SuperSuit envs do not expose their seed streams).
 
+    Like ``MADDPG.learn()``, it sets glibc's mmap and trim thresholds for the whole process
+    (:mod:`sb3_maddpg.common.memory`; ``SB3_MADDPG_KEEP_ALLOCATOR=1`` leaves the allocator alone).
+
     :param algo: ``maddpg``, or a baseline: ``dqn`` (centralized), ``idqn``, ``ddpg`` (shared by the
         intersections); None: ``maddpg``, or with ``resume`` the run's
     :param network: a catalogue scenario's name or a :class:`~sb3_maddpg.envs.network.Network`

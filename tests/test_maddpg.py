@@ -121,11 +121,11 @@ def test_predict_plays_the_running_statistics_whoever_set_the_mode_before():
     model = MADDPG(env, seed=0, **FAST).learn(400)
     obs = np.random.default_rng(0).random((64, env.observation_space.shape[0])).astype(np.float32)
     expected, _ = model.predict(obs, deterministic=True)
-    for module in (model.policy, model.policy.actor, model.policy.critic):  # a user's train(True) on any part
+    for module in (model.policy, model.policy.actor, model.policy.critic, model.policy.actor.batch_norm):  # any part
         module.train(True)
         actions, _ = model.predict(obs, deterministic=True)
         np.testing.assert_array_equal(actions, expected)
-        assert not model.policy.training and not model.policy.actor.training and not model.policy.critic.training
+        assert not any(part.training for net in (model.policy.actor, model.policy.critic) for part in net.modules())
 
 
 def test_save_load_round_trip(tmp_path):

@@ -73,6 +73,10 @@ class MADDPG(OffPolicyAlgorithm):
     (``critic_input``, ``share_critic``, ``own_action_head``) are ``policy_kwargs``, see
     :class:`~sb3_maddpg.maddpg.policies.MADDPGPolicy`.
 
+    ``learn()`` sets glibc's mmap and trim thresholds for the whole process, so that the updates' large
+    temporaries keep their pages (:mod:`sb3_maddpg.common.memory`; ``SB3_MADDPG_KEEP_ALLOCATOR=1`` leaves
+    the allocator alone).
+
     :param policy: the policy model ("MlpPolicy" or a policy class); ``MADDPG(env)`` also works
     :param env: the joint environment (a gym env, a VecEnv or a registered env id)
     :param learning_rate: learning rate of actors and critics (Table 1: 1e-3 both); can be a schedule

@@ -287,9 +287,9 @@ class MADDPGPolicy(BasePolicy):
             return noisy.argmax(dim=-1).T
 
     def set_training_mode(self, mode: bool) -> None:
-        # SB3's predict() calls this before every decision: walking every module of the actor and the critics
-        # again took a fifth of a cologne8 decision's predict (0.08 of 0.36 ms)
-        if mode == self.training == self.actor.training == self.critic.training:
+        # SB3's predict() calls this before every decision: setting every module's mode again took a fifth of a
+        # cologne8 decision's predict (0.08 of 0.36 ms); reading them all takes 2 us
+        if all(module.training == mode for module in self.modules()):
             return
         self.actor.train(mode)
         self.critic.train(mode)

@@ -64,9 +64,12 @@ def play(args: list[str]) -> str:
 
 def main() -> None:
     if sys.argv[1:2] == ["--play"]:  # one run: --play [--torch] SUMO's command line
-        if sys.argv[2:3] == ["--torch"]:
+        args = sys.argv[2:]
+        if args[:1] == ["--torch"]:
             import torch  # noqa: F401  (what is measured: its import alone)
-        print(play(sys.argv[3 if sys.argv[2:3] == ["--torch"] else 2 :]))
+
+            args = args[1:]
+        print(play(args))
         return
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="cologne1", help="a RESCO network (default cologne1)")

@@ -150,23 +150,21 @@ def main() -> None:
             f"{algo:<8} {figures[0]:>10.2f} {figures[1]:>9.1f} {figures[2]:>8.1f}% {figures[3]:>12.1f} {figures[4]:>8.1f} "
             f"{threads:>8}"
         )
+    # The ratios of runs side by side in each round (the machine's speed drifts between rounds), then their medians.
     if plain:
         wall = float(np.median([r["maddpg-plain"]["wall"] for r in rounds]))
         print(f"maddpg without its validation: {wall:.1f} s")
-    # The ratios of runs side by side in each round (the machine's speed drifts between rounds), then their medians.
-    ratios = {}
-    if plain:
-        ratios["validation adds to MADDPG's run (against its run without validation)"] = [
-            r["maddpg"]["wall"] / r["maddpg-plain"]["wall"] - 1 for r in rounds
-        ]
+        added = [100 * (r["maddpg"]["wall"] / r["maddpg-plain"]["wall"] - 1) for r in rounds]
+        _print_ratio("validation adds to MADDPG's run (against its run without validation)", added, "{:.1f}%")
     if "maddpg" in algos and "idqn" in algos:
-        ratios["MADDPG / IDQN wall time (validation included)"] = [r["maddpg"]["wall"] / r["idqn"]["wall"] for r in rounds]
-    for what, values in ratios.items():
-        percent = what.startswith("validation")
-        shown = ", ".join(f"{100 * v:.1f}%" if percent else f"{v:.2f}" for v in values)
-        value = float(np.median(values))
-        rounds_shown = f" (rounds: {shown})" if len(values) > 1 else ""
-        print((f"{what}: {100 * value:.1f}%" if percent else f"{what}: {value:.2f}") + rounds_shown)
+        ratio = [r["maddpg"]["wall"] / r["idqn"]["wall"] for r in rounds]
+        _print_ratio("MADDPG / IDQN wall time (validation included)", ratio, "{:.2f}")
+
+
+def _print_ratio(what: str, values: list[float], style: str) -> None:
+    """Print a ratio's median over the rounds, and each round's when there are several."""
+    rounds = f" (rounds: {', '.join(style.format(v) for v in values)})" if len(values) > 1 else ""
+    print(f"{what}: {style.format(float(np.median(values)))}{rounds}")
 
 
 if __name__ == "__main__":

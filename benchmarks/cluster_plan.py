@@ -7,8 +7,9 @@ network, controller and seed). This script measures, on this machine, one thread
 - each learner's gradient step on that network (its config's entry for it, its batch, a replay
   buffer filled by playing the network),
 
-and costs a training of E episodes as E x (the episode + 360 decisions x the gradient step), the
-update-to-data ratio of every shipped config (one step per decision). It then schedules every task
+and costs a training of E episodes as E x (the episode + 360 decisions x the entry's gradient steps per
+decision, ``train_freq: auto`` resolved for the network) plus its validations (the entry's schedule
+over E episodes, an episode per validation seed, on the task's own core). It then schedules every task
 on a cluster of ``--nodes`` x ``--cores`` single-thread workers, longest first (as ``compare`` queues
 them), and prints the per-task costs, the CPU hours and the wall time. Where a serial comparison's
 folder is given (``--check DIR``, from ``benchmarks/compare_scaling.py --out``), its measured
@@ -28,7 +29,7 @@ from pathlib import Path
 import torch as th
 
 from sb3_maddpg.algos import algo_spec, default_config_file
-from sb3_maddpg.config import ConfigError
+from sb3_maddpg.config import ConfigError, ValidationSettings
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.runner import evaluate
 from sb3_maddpg.learning_curve import curve_totals
@@ -48,13 +49,16 @@ def episode_seconds(scenario: str) -> float:
     return time.perf_counter() - start
 
 
-def update_seconds(algo: str, scenario: str, fill: int = 200, steps: int = 20) -> float | None:
-    """One gradient step of ``algo`` on ``scenario`` with its config's entry, on a buffer of ``fill``
-    decisions of play; None where the learner cannot train there (DQN's joint action space)."""
+def update_cost(
+    algo: str, scenario: str, fill: int = 200, steps: int = 20
+) -> tuple[float, float, ValidationSettings | None] | None:
+    """``(seconds per gradient step, gradient steps per decision, the entry's validation)`` of ``algo`` on
+    ``scenario`` with its config's entry (the step on a buffer of ``fill`` decisions of play); None where the
+    learner cannot train there (DQN's joint action space)."""
     spec = algo_spec(algo)
     algo_class = spec.load_class()
     hyperparams, where = run_hyperparams(default_config_file(algo), None, scenario, algo_class, None)
-    hyperparams.pop("validation", None)
+    validation = hyperparams.pop("validation", None)
     try:
         venv = make_training_venv(algo, Network.of(scenario), hyperparams["env_kwargs"], 1, 0)
     except (ConfigError, ValueError):
@@ -69,9 +73,31 @@ def update_seconds(algo: str, scenario: str, fill: int = 200, steps: int = 20) -
             model.train(gradient_steps=2, batch_size=batch)
             start = time.perf_counter()
             model.train(gradient_steps=steps, batch_size=batch)
-            return (time.perf_counter() - start) / steps
+            step = (time.perf_counter() - start) / steps
+            # SB3 trains every train_freq steps of the VecEnv (one simulation here: a step is a decision, whose
+            # transitions count once per env, a light's with per-light learners); gradient_steps -1: one per transition
+            every = model.train_freq.frequency
+            gradient_steps = model.gradient_steps if model.gradient_steps > 0 else every * per_decision
+            settings = ValidationSettings.from_config(validation, where) if validation else None
+            return step, gradient_steps / every, settings
     finally:
         venv.close()
+
+
+def validation_episodes(settings: ValidationSettings | None, episodes: int) -> int:
+    """The episodes a training of ``episodes`` plays to validate: an episode per seed at each validation
+    (episode ends from ``start`` decisions on, ``every`` apart, and the last policy).
+
+    :param settings: the entry's validation (None: none)
+    :param episodes: the training's episodes
+    """
+    if settings is None or episodes * DECISIONS < settings.start:
+        return 0
+    validations, due = 0, settings.start
+    for end in range(DECISIONS, episodes * DECISIONS + 1, DECISIONS):
+        if end >= due or end == episodes * DECISIONS:
+            validations, due = validations + 1, end + settings.every
+    return validations * len(settings.seeds)
 
 
 def makespan(costs: list[float], workers: int) -> float:
@@ -106,16 +132,27 @@ def main() -> None:
     networks = [n for n in args.networks.split(",") if n]
     algos = [a for a in args.algos.split(",") if a]
 
-    print(f"{'network':<13} {'episode s':>9}  " + "  ".join(f"{a + ' ms':>10}" for a in algos) + "   training s/episode")
+    print(
+        f"{'network':<13} {'episode s':>9}  "
+        + "  ".join(f"{a + ' ms (/dec)':>17}" for a in algos)
+        + f"   training s/episode; minutes per training of {args.episodes} episodes, validations included"
+    )
     trainings, evaluations, per_episode = [], [], {}
     for network in networks:
         episode = episode_seconds(network)
-        updates = {a: update_seconds(a, network) for a in algos}
-        costs = {a: episode + DECISIONS * u for a, u in updates.items() if u is not None}
+        updates = {a: update_cost(a, network) for a in algos}
+        costs = {a: episode + DECISIONS * u[1] * u[0] for a, u in updates.items() if u is not None}
         per_episode[network] = costs
-        cells = "  ".join(f"{u * 1000:>10.1f}" if u is not None else f"{'-':>10}" for u in updates.values())
-        print(f"{network:<13} {episode:>9.2f}  {cells}   " + ", ".join(f"{a} {c:.1f}" for a, c in costs.items()), flush=True)
-        trainings += [c * args.episodes for c in costs.values() for _ in range(args.seeds)]
+        totals = {a: args.episodes * costs[a] + validation_episodes(updates[a][2], args.episodes) * episode for a in costs}
+        cells = "  ".join(f"{u[0] * 1000:>9.1f} ({u[1]:.2f})" if u is not None else f"{'-':>17}" for u in updates.values())
+        print(
+            f"{network:<13} {episode:>9.2f}  {cells}   "
+            + ", ".join(f"{a} {c:.1f}" for a, c in costs.items())
+            + "; "
+            + ", ".join(f"{a} {t / 60:.0f}" for a, t in totals.items()),
+            flush=True,
+        )
+        trainings += [t for t in totals.values() for _ in range(args.seeds)]
         evaluations += [episode] * (len(costs) + len(RULES)) * args.seeds
 
     if args.check:
@@ -135,7 +172,13 @@ def main() -> None:
     print(f"  CPU time: {cpu / 3600:.1f} core-hours; the longest task: {max(tasks) / 60:.1f} min")
     span = makespan(tasks, workers)
     print(f"  on {args.nodes} nodes x {args.cores} cores ({workers} workers): {span / 60:.1f} min, longest first")
-    print(f"  on one {args.cores}-core node: {makespan(tasks, args.cores) / 3600:.1f} h")
+    # the fewest nodes whose wall time is the longest task's: more only idle
+    fewest = next(n for n in range(1, args.nodes + 1) if makespan(tasks, n * args.cores) <= max(tasks) * (1 + 1e-9))
+    for nodes in sorted({1, 2, 3, 4, fewest - 1, fewest} - {0}):
+        if nodes <= args.nodes:
+            wall = makespan(tasks, nodes * args.cores)
+            print(f"  on {nodes} {args.cores}-core node{'s' if nodes > 1 else ''}: {wall / 3600:.1f} h ({wall / 60:.0f} min)")
+    print(f"  {fewest} nodes run it in the longest task's time")
 
 
 if __name__ == "__main__":

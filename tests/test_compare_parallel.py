@@ -56,11 +56,47 @@ def test_a_local_ray_with_two_cpus_gives_the_serial_results(serial: Path, tmp_pa
         assert list(csv.DictReader(ours)) == [r for r in csv.DictReader(theirs) if r["seed"] == "0"]
 
 
-def test_a_local_rays_tasks_run_at_the_callers_priority() -> None:
-    """Ray starts workers at nice 15: beside other work a comparison's tasks would starve; its local Ray does not."""
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="finds the processes through /proc")
+def test_a_local_rays_tasks_run_at_the_callers_priority_and_a_killed_one_fails_alone() -> None:
+    """Ray starts workers at nice 15: beside other work a comparison's tasks would starve; its local Ray does
+    not. Each task runs in a fresh process forked by its Ray worker's server: one that dies fails alone and the
+    worker goes on; a Ray worker killed mid-task (kill -9) fails its task and another takes its place; the
+    pool's end leaves none of their processes."""
     pytest.importorskip("ray", reason="Ray is not installed (pip install 'sb3-maddpg[ray]'): --ray is not tested")
     with pools.ray_pool(None, 1) as (pool, n):
-        assert n == 1 and pool.map(os.nice, [0]) == [os.nice(0)]
+        assert n == 1 and pool.apply_async(os.nice, (0,)).get() == os.nice(0)
+        with pytest.raises(pools.WorkerDied, match=r"died \(signal 6\) without a result"):
+            pool.apply_async(os.abort).get()
+        server = pool.apply_async(os.getppid).get()  # the same Ray worker's fork server: the worker was kept
+        assert pool.apply_async(os.getppid).get() == server
+        sleeping = pool.apply_async(time.sleep, (60,))
+        time.sleep(1)
+        os.kill(_parent(server), signal.SIGKILL)  # the Ray worker itself
+        with pytest.raises(pools.WorkerDied, match="its Ray worker died"):
+            sleeping.get()
+        replaced = pool.apply_async(os.getppid).get()  # a new Ray worker with a fork server of its own
+        assert replaced != server and _alive(replaced)
+        pool.apply_async(time.sleep, (60,))
+        time.sleep(1)
+        left = [replaced, *_children(replaced)]
+        assert len(left) == 2
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline and any(map(_alive, left)):
+        time.sleep(0.1)
+    assert not any(map(_alive, left)), "a task's process or its fork server outlived the pool"
+
+
+def _parent(pid: int) -> int:
+    """The parent process of ``pid`` (from /proc)."""
+    return int(Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[1])
+
+
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` runs (a zombie has ended)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0] not in "ZX"
+    except OSError:
+        return False
 
 
 def _children(pid: int) -> list[int]:
@@ -69,11 +105,10 @@ def _children(pid: int) -> list[int]:
     for entry in Path("/proc").iterdir():
         if entry.name.isdigit():
             try:
-                stat = (entry / "stat").read_text()
-            except OSError:
+                if _parent(int(entry.name)) == pid:
+                    found.append(int(entry.name))
+            except OSError:  # ended meanwhile
                 continue
-            if int(stat.rpartition(")")[2].split()[1]) == pid:
-                found.append(int(entry.name))
     return found
 
 

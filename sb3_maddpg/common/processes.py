@@ -23,7 +23,7 @@ from collections.abc import Callable
 from multiprocessing.connection import Connection
 from typing import Any
 
-_STOP_WAIT_S = 10.0  # how long a stopped worker may take to clean up (train() removes its temporary files)
+STOP_WAIT_S = 10.0  # how long a stopped worker may take to clean up (train() removes its temporary files)
 
 
 class WorkerDied(RuntimeError):
@@ -67,7 +67,40 @@ def _worker_main(conn: Connection, watch: Connection, func: Callable[..., Any], 
         conn.close()
 
 
-class LocalResult:
+class TaskResult:
+    """What a pool's ``apply_async`` returns: ``ready()`` once the task has ended, ``get()`` its value.
+
+    A pool's result sets ``_reply`` to ``("ok", value)``, ``("error", one line)`` or ``("died", one line)``
+    and says how to wait for a change (``_wait``).
+    """
+
+    _reply: tuple[str, Any] | None
+
+    def ready(self) -> bool:
+        """Whether the task has ended."""
+        raise NotImplementedError
+
+    def _wait(self, timeout: float | None) -> None:
+        raise NotImplementedError
+
+    def get(self, timeout: float | None = None) -> Any:
+        """The task's value; raises :class:`TaskFailed` or :class:`WorkerDied`, or TimeoutError if not ready.
+
+        :param timeout: seconds to wait (None: until it ends, the tasks queued before it first)
+        """
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while not self.ready():
+            left = None if deadline is None else deadline - time.monotonic()
+            if left is not None and left <= 0:
+                raise TimeoutError
+            self._wait(left)
+        status, value = self._reply
+        if status == "ok":
+            return value
+        raise (TaskFailed if status == "error" else WorkerDied)(value)
+
+
+class LocalResult(TaskResult):
     """A task of a :class:`LocalPool`: started when a process is free, ``ready()`` once it has ended.
 
     :param pool: its pool
@@ -127,21 +160,8 @@ class LocalResult:
         self._pool._pump()
         return self._collect()
 
-    def get(self, timeout: float | None = None) -> Any:
-        """The task's value; raises :class:`TaskFailed` or :class:`WorkerDied`, or TimeoutError if not ready.
-
-        :param timeout: seconds to wait (None: until it ends, the tasks queued before it first)
-        """
-        deadline = None if timeout is None else time.monotonic() + timeout
-        while not self.ready():
-            left = None if deadline is None else deadline - time.monotonic()
-            if left is not None and left <= 0:
-                raise TimeoutError
-            self._pool.wait_any(left)
-        status, value = self._reply
-        if status == "ok":
-            return value
-        raise (TaskFailed if status == "error" else WorkerDied)(value)
+    def _wait(self, timeout: float | None) -> None:
+        self._pool.wait_any(timeout)
 
 
 class LocalPool:
@@ -222,7 +242,7 @@ class LocalPool:
         alive = [result._process for result in self._running if result._process.is_alive()]
         for process in alive:
             process.terminate()
-        deadline = time.monotonic() + _STOP_WAIT_S
+        deadline = time.monotonic() + STOP_WAIT_S
         for process in alive:
             process.join(max(0.0, deadline - time.monotonic()))
             if process.is_alive():

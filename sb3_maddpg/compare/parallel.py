@@ -26,6 +26,9 @@ from sb3_maddpg.compare.tasks import evaluate_controller, finished_evaluation, f
 from sb3_maddpg.envs.network import Network
 
 _POLL_S = 0.2
+# What every worker's fork server imports once: the tasks' modules, and torch._dynamo, which torch's
+# optimizers import on first use (seconds that every task would spend again)
+_PRELOAD = (__name__, "torch._dynamo")
 
 
 @dataclass(frozen=True)
@@ -148,7 +151,7 @@ def run_parallel(
     run = _Run(folder, settings, retrain, bar)
     if not run.waiting:
         return run.results, run.failed
-    pools = ray_pool(None if ray is True else ray, jobs) if ray is not False else _local_pool(jobs or 1)
+    pools = ray_pool(None if ray is True else ray, jobs, _PRELOAD) if ray is not False else _local_pool(jobs or 1)
     with pools as (pool, size):
         running: dict[Task, Any] = {}
         try:
@@ -175,8 +178,7 @@ def run_parallel(
 @contextmanager
 def _local_pool(jobs: int) -> Iterator[tuple[LocalPool, int]]:
     """A :class:`LocalPool` whose fork server has imported the tasks' modules, and its size; terminated on exit."""
-    # torch's optimizers import torch._dynamo on first use: seconds that every worker would spend again
-    pool = LocalPool(jobs, preload=(__name__, "torch._dynamo"))
+    pool = LocalPool(jobs, preload=_PRELOAD)
     try:
         yield pool, jobs
     finally:

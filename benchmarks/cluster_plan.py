@@ -9,7 +9,8 @@ network, controller and seed). This script measures, on this machine, one thread
 
 and costs a training of E episodes as E x (the episode + 360 decisions x the entry's gradient steps per
 decision, ``train_freq: auto`` resolved for the network) plus its validations (the entry's schedule
-over E episodes, an episode per validation seed, on the task's own core). It then schedules every task
+over E episodes, an episode per validation seed: they play in a process beside the training, which
+on a cluster shares the task's CPU, so their CPU time is added). It then schedules every task
 on a cluster of ``--nodes`` x ``--cores`` single-thread workers, longest first (as ``compare`` queues
 them), and prints the per-task costs, the CPU hours and the wall time. Where a serial comparison's
 folder is given (``--check DIR``, from ``benchmarks/compare_scaling.py --out``), its measured
@@ -25,8 +26,10 @@ import heapq
 import tempfile
 import time
 from pathlib import Path
+from typing import NamedTuple
 
 import torch as th
+from stable_baselines3.common.type_aliases import TrainFrequencyUnit
 
 from sb3_maddpg.algos import algo_spec, default_config_file
 from sb3_maddpg.config import ConfigError, ValidationSettings
@@ -49,12 +52,23 @@ def episode_seconds(scenario: str) -> float:
     return time.perf_counter() - start
 
 
-def update_cost(
-    algo: str, scenario: str, fill: int = 200, steps: int = 20
-) -> tuple[float, float, ValidationSettings | None] | None:
-    """``(seconds per gradient step, gradient steps per decision, the entry's validation)`` of ``algo`` on
-    ``scenario`` with its config's entry (the step on a buffer of ``fill`` decisions of play); None where the
-    learner cannot train there (DQN's joint action space)."""
+class LearnerCost(NamedTuple):
+    """What a learner's training costs on a network beside its episodes."""
+
+    step: float  # seconds per gradient step
+    steps_per_decision: float  # gradient steps per network decision (the entry's train_freq, gradient_steps)
+    validation: ValidationSettings | None  # the entry's validation
+
+
+def update_cost(algo: str, scenario: str, fill: int = 200, steps: int = 20) -> LearnerCost | None:
+    """A learner's costs on ``scenario`` with its config's entry, the step timed on a buffer of ``fill``
+    decisions of play; None where the learner cannot train there (DQN's joint action space).
+
+    :param algo: the learner
+    :param scenario: the catalogue scenario
+    :param fill: decisions played before the steps
+    :param steps: gradient steps timed
+    """
     spec = algo_spec(algo)
     algo_class = spec.load_class()
     hyperparams, where = run_hyperparams(default_config_file(algo), None, scenario, algo_class, None)
@@ -75,11 +89,13 @@ def update_cost(
             model.train(gradient_steps=steps, batch_size=batch)
             step = (time.perf_counter() - start) / steps
             # SB3 trains every train_freq steps of the VecEnv (one simulation here: a step is a decision, whose
-            # transitions count once per env, a light's with per-light learners); gradient_steps -1: one per transition
-            every = model.train_freq.frequency
-            gradient_steps = model.gradient_steps if model.gradient_steps > 0 else every * per_decision
+            # transitions count once per env, a light's with per-light learners) or episodes; gradient_steps -1:
+            # one per transition
+            episodes = model.train_freq.unit == TrainFrequencyUnit.EPISODE
+            every = model.train_freq.frequency * (DECISIONS if episodes else 1)
+            gradient_steps = model.gradient_steps if model.gradient_steps >= 0 else every * per_decision
             settings = ValidationSettings.from_config(validation, where) if validation else None
-            return step, gradient_steps / every, settings
+            return LearnerCost(step, gradient_steps / every, settings)
     finally:
         venv.close()
 
@@ -141,10 +157,15 @@ def main() -> None:
     for network in networks:
         episode = episode_seconds(network)
         updates = {a: update_cost(a, network) for a in algos}
-        costs = {a: episode + DECISIONS * u[1] * u[0] for a, u in updates.items() if u is not None}
+        costs = {a: episode + DECISIONS * u.steps_per_decision * u.step for a, u in updates.items() if u is not None}
         per_episode[network] = costs
-        totals = {a: args.episodes * costs[a] + validation_episodes(updates[a][2], args.episodes) * episode for a in costs}
-        cells = "  ".join(f"{u[0] * 1000:>9.1f} ({u[1]:.2f})" if u is not None else f"{'-':>17}" for u in updates.values())
+        # a training's validations play in a process beside it, which on a cluster shares the task's CPU
+        totals = {
+            a: args.episodes * costs[a] + validation_episodes(updates[a].validation, args.episodes) * episode for a in costs
+        }
+        cells = "  ".join(
+            f"{u.step * 1000:>9.1f} ({u.steps_per_decision:.2f})" if u is not None else f"{'-':>17}" for u in updates.values()
+        )
         print(
             f"{network:<13} {episode:>9.2f}  {cells}   "
             + ", ".join(f"{a} {c:.1f}" for a, c in costs.items())
@@ -173,12 +194,15 @@ def main() -> None:
     span = makespan(tasks, workers)
     print(f"  on {args.nodes} nodes x {args.cores} cores ({workers} workers): {span / 60:.1f} min, longest first")
     # the fewest nodes whose wall time is the longest task's: more only idle
-    fewest = next(n for n in range(1, args.nodes + 1) if makespan(tasks, n * args.cores) <= max(tasks) * (1 + 1e-9))
-    for nodes in sorted({1, 2, 3, 4, fewest - 1, fewest} - {0}):
+    fewest = next((n for n in range(1, args.nodes + 1) if makespan(tasks, n * args.cores) <= max(tasks) * (1 + 1e-9)), None)
+    for nodes in sorted({1, 2, 3, 4, *((fewest - 1, fewest) if fewest else ())} - {0}):
         if nodes <= args.nodes:
             wall = makespan(tasks, nodes * args.cores)
             print(f"  on {nodes} {args.cores}-core node{'s' if nodes > 1 else ''}: {wall / 3600:.1f} h ({wall / 60:.0f} min)")
-    print(f"  {fewest} nodes run it in the longest task's time")
+    if fewest:
+        print(f"  {fewest} nodes run it in the longest task's time")
+    else:
+        print(f"  more than {args.nodes} nodes would be needed to run it in the longest task's time")
 
 
 if __name__ == "__main__":

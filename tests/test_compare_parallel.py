@@ -162,7 +162,6 @@ def test_ray_missing_or_unreachable_is_a_one_line_error(tmp_path: Path, capsys, 
         assert err.count("\n") == 1
     real_import = builtins.__import__
     monkeypatch.delitem(sys.modules, "ray", raising=False)
-    monkeypatch.delitem(sys.modules, "ray.util.multiprocessing", raising=False)
     monkeypatch.setattr(
         builtins, "__import__", lambda name, *a, **kw: _no_ray(name) if name.startswith("ray") else real_import(name, *a, **kw)
     )

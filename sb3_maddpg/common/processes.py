@@ -81,6 +81,7 @@ class TaskResult:
         raise NotImplementedError
 
     def _wait(self, timeout: float | None) -> None:
+        """Wait until the task may have ended, or ``timeout`` seconds (None: no limit)."""
         raise NotImplementedError
 
     def get(self, timeout: float | None = None) -> Any:

@@ -19,7 +19,7 @@ from typing import Any
 
 from sb3_maddpg.common.threads import pin_threads
 from sb3_maddpg.compare.folder import ComparisonFolder
-from sb3_maddpg.compare.pools import LocalPool, TaskFailed, WorkerDied, ray_pool
+from sb3_maddpg.compare.pools import LocalPool, TaskFailed, TaskResult, WorkerDied, ray_pool
 from sb3_maddpg.compare.progress import ProgressBar
 from sb3_maddpg.compare.table import FAILED
 from sb3_maddpg.compare.tasks import evaluate_controller, finished_evaluation, finished_training, train_learner
@@ -153,7 +153,7 @@ def run_parallel(
         return run.results, run.failed
     pools = ray_pool(None if ray is True else ray, jobs, _PRELOAD) if ray is not False else _local_pool(jobs or 1)
     with pools as (pool, size):
-        running: dict[Task, Any] = {}
+        running: dict[Task, TaskResult] = {}
         try:
             while run.waiting or running:
                 while run.waiting and len(running) < size:

@@ -10,6 +10,7 @@ that task only; the other tasks go on.
 from __future__ import annotations
 
 import socket
+import threading
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -43,33 +44,49 @@ def check_ray_address(address: str) -> None:
 
 
 class _TaskRunner:
-    """A Ray actor (one per CPU of the pool) that runs each task in a fresh process of its own, forked by a
-    server that imported the tasks' modules once: a task then starts in milliseconds, where a fresh Ray
-    worker per task (Ray's ``Pool(maxtasksperchild=1)``) took 4-5 s of Python and torch imports.
+    """A Ray actor of a :class:`RayPool` that runs each task in a fresh process of its own, forked by a
+    server that imported the tasks' modules (and Ray, which a worker's ``__main__`` imports) once, where a
+    fresh Ray worker per task (Ray's ``Pool(maxtasksperchild=1)``) took 4-5 s of imports.
 
     :param preload: modules the fork server imports once
     """
 
     def __init__(self, preload: tuple[str, ...]) -> None:
-        self.pool = LocalPool(1, preload=preload)
+        self.pool = LocalPool(1, preload=("ray", *preload))
         self.pool.start_server()
+        self.stopped = threading.Event()
 
     def run(self, func: Callable[..., Any], args: tuple[Any, ...]) -> tuple[str, Any]:
-        """``("ok", value)``, ``("error", one line)`` or ``("died", one line)`` of ``func(*args)`` in a fresh process."""
+        """``func(*args)`` in a fresh process: ``("ok", value)``, ``("error", one line)`` or ``("died", one line)``.
+
+        :param func: a module-level function
+        :param args: its arguments
+        """
+        if self.stopped.is_set():
+            return "died", "the pool was stopped before the task started"
         try:
-            return "ok", self.pool.apply_async(func, args).get()
+            result = self.pool.apply_async(func, args)
+            if self.stopped.is_set():  # stop() came while the process started: it may have found nothing to stop
+                self.pool.terminate()
+            return "ok", result.get()
         except TaskFailed as exc:
             return "error", str(exc)
         except WorkerDied as exc:
             return "died", str(exc)
 
     def stop(self) -> None:
-        """Stop the running task as Ctrl-C would (it cleans up); called beside :meth:`run` (two threads)."""
+        """Stop the running task as Ctrl-C would (it cleans up) and start no other; called beside :meth:`run`
+        (the actor has two threads)."""
+        self.stopped.set()
         self.pool.terminate()
 
 
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())[:1000]
+
+
 class RayResult(TaskResult):
-    """A task of a :class:`RayPool`: sent to an actor once one is free, ``ready()`` once it has ended.
+    """A task of a :class:`RayPool`: sent to an actor once one is ready and free, ``ready()`` once it has ended.
 
     :param pool: its pool
     :param func: what to run (a module-level function)
@@ -82,42 +99,27 @@ class RayResult(TaskResult):
         self._ref: Any = None
         self._reply: tuple[str, Any] | None = None
 
-    def _start(self, actor: Any) -> None:
-        self._actor, self._ref = actor, actor.run.remote(self._func, self._args)
-
-    def _collect(self) -> bool:
-        if self._reply is not None:
-            return True
-        if self._ref is None or not self._pool.ray.wait([self._ref], timeout=0)[0]:
-            return False
-        try:
-            self._reply = self._pool.ray.get(self._ref)
-        except self._pool.ray.exceptions.RayActorError as exc:  # its actor died (kill -9, a lost node)
-            self._reply = ("died", f"its Ray worker died ({' '.join(str(exc).split())[:300]})")
-            self._pool._finished(self, dead=True)
-        else:
-            self._pool._finished(self, dead=False)
-        return True
-
     def ready(self) -> bool:
-        """Whether the task has ended (sending waiting tasks to the actors that are free)."""
-        self._pool._pump()
-        return self._collect()
+        """Whether the task has ended (the pool collects its ended tasks and starts waiting ones)."""
+        self._pool.poll()
+        return self._reply is not None
 
     def _wait(self, timeout: float | None) -> None:
         timeout = _POLL_S if timeout is None else min(timeout, _POLL_S)
-        if self._ref is None:  # waiting for a free actor
+        if self._ref is None:  # waiting for an actor
             time.sleep(timeout)
         else:
             self._pool.ray.wait([self._ref], timeout=timeout)
 
 
 class RayPool:
-    """``processes`` Ray actors of one CPU each (a cluster spreads them over its nodes), each task on a free
-    one, in a fresh process there (:class:`_TaskRunner`); an actor that dies fails its task and is replaced.
+    """At most ``processes`` Ray actors of one CPU each (a cluster spreads them over its nodes), started as
+    tasks need them; each task goes to an actor that Ray has placed and that is free, and runs in a fresh
+    process there (:class:`_TaskRunner`). A task whose actor dies (``kill -9``, out of memory, a lost node)
+    fails, and the actor is dropped; a new one starts when a task needs it.
 
     :param ray: the ``ray`` module (initialised)
-    :param processes: the actors
+    :param processes: the actors at most
     :param preload: modules each actor's fork server imports once
     """
 
@@ -125,49 +127,87 @@ class RayPool:
         self.ray, self.processes, self._preload = ray, processes, preload
         # two threads: stop() runs beside a task's run()
         self._actor_class = ray.remote(num_cpus=1, max_concurrency=2)(_TaskRunner)
-        self._free = [self._new_actor() for _ in range(processes)]
+        self._starting: dict[Any, Any] = {}  # an actor's readiness reference -> the actor
+        self._free: list[Any] = []
         self._waiting: list[RayResult] = []
-        self._running: list[RayResult] = []
-
-    def _new_actor(self) -> Any:
-        return self._actor_class.remote(self._preload)
+        self._running: dict[Any, RayResult] = {}  # a task's reference -> its result
+        self._polled = 0.0
 
     def apply_async(self, func: Callable[..., Any], args: tuple[Any, ...] = ()) -> RayResult:
-        """Queue ``func(*args)``; it starts once an actor is free.
+        """Queue ``func(*args)``; it starts once an actor is ready and free.
 
         :param func: a module-level function
         :param args: its arguments
         """
         result = RayResult(self, func, args)
         self._waiting.append(result)
-        self._pump()
+        self.poll(force=True)
         return result
 
-    def _pump(self) -> None:
-        for result in list(self._running):
-            result._collect()
-        while self._waiting and self._free:
-            result = self._waiting.pop(0)
-            result._start(self._free.pop(0))
-            self._running.append(result)
+    def poll(self, force: bool = False) -> None:
+        """Collect the ended tasks and actors that have started, start waiting tasks on free actors, and
+        start actors for the tasks still waiting; a batched look at Ray, at most every 50 ms unless ``force``.
 
-    def _finished(self, result: RayResult, dead: bool) -> None:
-        if result in self._running:  # not after terminate()
-            self._running.remove(result)
-            self._free.append(self._new_actor() if dead else result._actor)
+        :param force: look now
+        """
+        if not force and time.monotonic() - self._polled < 0.05:
+            return
+        self._polled = time.monotonic()
+        refs = [*self._running, *self._starting]
+        done = self.ray.wait(refs, num_returns=len(refs), timeout=0)[0] if refs else []
+        for ref in done:
+            if ref in self._running:
+                self._ended(self._running.pop(ref), ref)
+            else:
+                self._started(self._starting.pop(ref), ref)
+        while self._waiting and self._free:
+            result, actor = self._waiting.pop(0), self._free.pop(0)
+            try:
+                result._actor, result._ref = actor, actor.run.remote(result._func, result._args)
+            except Exception as exc:  # e.g. arguments that do not serialise: that task fails, the others go on
+                result._reply = ("error", f"it could not be sent to a Ray worker: {type(exc).__name__}: {_one_line(exc)}")
+                self._free.append(actor)
+                continue
+            self._running[result._ref] = result
+        actors = len(self._starting) + len(self._free) + len(self._running)
+        for _ in range(min(len(self._waiting) - len(self._starting), self.processes - actors)):
+            actor = self._actor_class.remote(self._preload)
+            self._starting[actor.__ray_ready__.remote()] = actor
+
+    def _started(self, actor: Any, ref: Any) -> None:
+        try:
+            self.ray.get(ref)
+        except self.ray.exceptions.RayError:  # it died starting: a new one starts if a task still waits
+            self.ray.kill(actor)
+        else:
+            self._free.append(actor)
+
+    def _ended(self, result: RayResult, ref: Any) -> None:
+        try:
+            result._reply = self.ray.get(ref)
+        except self.ray.exceptions.RayTaskError as exc:  # run() itself raised: the actor goes on
+            result._reply = ("error", _one_line(exc.cause if exc.cause is not None else exc))
+        except self.ray.exceptions.RayError as exc:  # its actor died, its node, or its result was lost
+            result._reply = ("died", f"its Ray worker died ({_one_line(exc)})")
+            self.ray.kill(result._actor)  # gone or unreachable: never to run a task again
+            return
+        self._free.append(result._actor)
 
     def terminate(self) -> None:
         """Stop every running task (each cleans up as after Ctrl-C), drop the waiting ones, end the actors."""
         for result in self._waiting:
             result._reply = ("died", "the pool was stopped before the task started")
         self._waiting.clear()
-        actors = [r._actor for r in self._running] + self._free
-        stops = [r._actor.stop.remote() for r in self._running]
+        running = [result._actor for result in self._running.values()]
+        stops = [actor.stop.remote() for actor in running]
         self.ray.wait(stops, num_returns=len(stops), timeout=STOP_WAIT_S + 5)
-        for actor in actors:
+        for actor in [*running, *self._free, *self._starting.values()]:
             self.ray.kill(actor)
+        for result in self._running.values():
+            result._reply = ("died", "the pool was stopped while the task ran")
         self._running.clear()
         self._free.clear()
+        self._starting.clear()
 
 
 @contextmanager

@@ -91,8 +91,8 @@ def update_cost(algo: str, scenario: str, fill: int = 200, steps: int = 20) -> L
             # SB3 trains every train_freq steps of the VecEnv (one simulation here: a step is a decision, whose
             # transitions count once per env, a light's with per-light learners) or episodes; gradient_steps -1:
             # one per transition
-            episodes = model.train_freq.unit == TrainFrequencyUnit.EPISODE
-            every = model.train_freq.frequency * (DECISIONS if episodes else 1)
+            in_episodes = model.train_freq.unit == TrainFrequencyUnit.EPISODE
+            every = model.train_freq.frequency * (DECISIONS if in_episodes else 1)
             gradient_steps = model.gradient_steps if model.gradient_steps >= 0 else every * per_decision
             settings = ValidationSettings.from_config(validation, where) if validation else None
             return LearnerCost(step, gradient_steps / every, settings)

@@ -86,15 +86,20 @@ def test_a_local_rays_tasks_run_at_the_callers_priority_and_a_killed_one_fails_a
     assert not any(map(_alive, left)), "a task's process or its fork server outlived the pool"
 
 
+def _stat(pid: int) -> list[str]:
+    """The fields of ``/proc/PID/stat`` after the command's name: the state, the parent, ..."""
+    return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()
+
+
 def _parent(pid: int) -> int:
     """The parent process of ``pid`` (from /proc)."""
-    return int(Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[1])
+    return int(_stat(pid)[1])
 
 
 def _alive(pid: int) -> bool:
     """Whether process ``pid`` runs (a zombie has ended)."""
     try:
-        return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0] not in "ZX"
+        return _stat(pid)[0] not in "ZX"
     except OSError:
         return False
 

@@ -34,6 +34,14 @@ class TaskFailed(RuntimeError):
     """A task raised in its worker; the message is the worker's exception, in one line."""
 
 
+def one_line(exc: BaseException) -> str:
+    """An exception's message on one line (at most 1,000 characters): a task's error as its pool reports it.
+
+    :param exc: the exception
+    """
+    return " ".join(str(exc).split())[:1000]
+
+
 def _interrupt(signum: int, frame: Any) -> None:
     raise KeyboardInterrupt
 
@@ -56,7 +64,7 @@ def _worker_main(conn: Connection, watch: Connection, func: Callable[..., Any], 
     try:
         reply: tuple[str, Any] = ("ok", func(*args))
     except BaseException as exc:  # Ctrl-C included: the parent hears of every end
-        reply = ("error", f"{type(exc).__name__}: {' '.join(str(exc).split())}"[:1000])
+        reply = ("error", f"{type(exc).__name__}: {one_line(exc)}"[:1000])
     try:
         conn.send(reply)
     except (TypeError, AttributeError, pickle.PicklingError) as exc:  # a value that does not pickle

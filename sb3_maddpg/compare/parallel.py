@@ -19,7 +19,7 @@ from typing import Any
 
 from sb3_maddpg.common.threads import pin_threads
 from sb3_maddpg.compare.folder import ComparisonFolder
-from sb3_maddpg.compare.pools import LocalPool, TaskFailed, TaskResult, WorkerDied, ray_pool
+from sb3_maddpg.compare.pools import LocalPool, TaskFailed, TaskResult, WorkerDied, one_line, ray_pool
 from sb3_maddpg.compare.progress import ProgressBar
 from sb3_maddpg.compare.table import FAILED
 from sb3_maddpg.compare.tasks import evaluate_controller, finished_evaluation, finished_training, train_learner
@@ -67,7 +67,7 @@ def run_task(task: Task, root: str, settings: Mapping[str, Any], network: Networ
 def _message(exc: BaseException) -> str:
     if isinstance(exc, (TaskFailed, WorkerDied)):
         return str(exc)
-    return f"{type(exc).__name__}: {' '.join(str(exc).split())}"[:500]  # Ray's errors run over many lines
+    return f"{type(exc).__name__}: {one_line(exc)}"[:500]
 
 
 class _Run:

@@ -19,9 +19,10 @@ from typing import Any
 from sb3_maddpg import config as cfg
 
 # The local pool is shared with the training's background validation; compare's modules import it from here.
-from sb3_maddpg.common.processes import STOP_WAIT_S, LocalPool, TaskFailed, TaskResult, WorkerDied
+from sb3_maddpg.common.processes import STOP_WAIT_S, LocalPool, TaskFailed, TaskResult, WorkerDied, one_line
 
 _POLL_S = 0.5  # a result not yet sent to an actor is looked at again this often
+_LOOK_EVERY_S = 0.05  # the pool asks Ray about its tasks and actors at most this often (one batched call)
 RAY_MISSING = "--ray needs Ray: pip install 'sb3-maddpg[ray]'"
 
 
@@ -79,10 +80,6 @@ class _TaskRunner:
         (the actor has two threads)."""
         self.stopped.set()
         self.pool.terminate()
-
-
-def _one_line(exc: BaseException) -> str:
-    return " ".join(str(exc).split())[:1000]
 
 
 class RayResult(TaskResult):
@@ -146,11 +143,11 @@ class RayPool:
 
     def poll(self, force: bool = False) -> None:
         """Collect the ended tasks and actors that have started, start waiting tasks on free actors, and
-        start actors for the tasks still waiting; a batched look at Ray, at most every 50 ms unless ``force``.
+        start actors for the tasks still waiting; a batched look at Ray, at most every :data:`_LOOK_EVERY_S` unless ``force``.
 
         :param force: look now
         """
-        if not force and time.monotonic() - self._polled < 0.05:
+        if not force and time.monotonic() - self._polled < _LOOK_EVERY_S:
             return
         self._polled = time.monotonic()
         refs = [*self._running, *self._starting]
@@ -165,7 +162,7 @@ class RayPool:
             try:
                 result._actor, result._ref = actor, actor.run.remote(result._func, result._args)
             except Exception as exc:  # e.g. arguments that do not serialise: that task fails, the others go on
-                result._reply = ("error", f"it could not be sent to a Ray worker: {type(exc).__name__}: {_one_line(exc)}")
+                result._reply = ("error", f"it could not be sent to a Ray worker: {type(exc).__name__}: {one_line(exc)}")
                 self._free.append(actor)
                 continue
             self._running[result._ref] = result
@@ -186,9 +183,9 @@ class RayPool:
         try:
             result._reply = self.ray.get(ref)
         except self.ray.exceptions.RayTaskError as exc:  # run() itself raised: the actor goes on
-            result._reply = ("error", _one_line(exc.cause if exc.cause is not None else exc))
+            result._reply = ("error", one_line(exc.cause if exc.cause is not None else exc))
         except self.ray.exceptions.RayError as exc:  # its actor died, its node, or its result was lost
-            result._reply = ("died", f"its Ray worker died ({_one_line(exc)})")
+            result._reply = ("died", f"its Ray worker died ({one_line(exc)})")
             self.ray.kill(result._actor)  # gone or unreachable: never to run a task again
             return
         self._free.append(result._actor)

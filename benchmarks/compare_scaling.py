@@ -21,20 +21,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from sb3_maddpg.envs.scenarios import catalogue_settings
+from sb3_maddpg.envs import episode_decisions
 from sb3_maddpg.learning_curve import curve_totals
 from sb3_maddpg.validation import validation_seconds
 
 TABLES = ("results.csv", "results_long.csv")
-
-
-def episode_decisions(scenario: str) -> int:
-    """Network decisions in one episode of a catalogue scenario (the unit of ``--timesteps``).
-
-    :param scenario: the catalogue scenario
-    """
-    settings = catalogue_settings(scenario)
-    return int((settings["end"] - settings["begin"]) // settings["delta_time"])
 
 
 def _machine_cpu() -> float:

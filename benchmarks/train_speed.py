@@ -34,18 +34,9 @@ import numpy as np
 import yaml
 
 from sb3_maddpg.algos import default_config_file
-from sb3_maddpg.envs.scenarios import catalogue_settings
+from sb3_maddpg.envs import episode_decisions
 from sb3_maddpg.learning_curve import curve_totals
 from sb3_maddpg.validation import validation_seconds
-
-
-def episode_decisions(scenario: str) -> int:
-    """Network decisions in one episode of a catalogue scenario.
-
-    :param scenario: the catalogue scenario
-    """
-    settings = catalogue_settings(scenario)
-    return int((settings["end"] - settings["begin"]) // settings["delta_time"])
 
 
 def without_validation(algo: str, scenario: str, out: Path) -> Path:

@@ -11,7 +11,7 @@ evaluation episodes, each learner's training minutes per seed, and the issue's t
     python benchmarks/untuned.py --scenarios cologne3 --seeds 0 --out runs/untuned
     python benchmarks/untuned.py --out runs/untuned --jobs 2       # all eight networks, 3 seeds
 
-Every budget is the default's (``n_timesteps``: 30 episodes of 360 decisions), except grid4x4's,
+Every budget is the default's (``n_timesteps: [30, episode]``: 10,800 decisions, arterial4x4's 21,600), except grid4x4's,
 which keeps the 100 episodes its tuned entry trains for. On the three tuned networks (cologne8,
 grid4x4, ingolstadt21) only MADDPG trains: its target is its tuned entry's mean. A scenario already
 complete in OUT is only re-tabulated.

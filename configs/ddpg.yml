@@ -4,13 +4,13 @@
 # score per phase in [-1, 1] whose argmax is its phase (padded scores never count). Same env
 # settings as MADDPG's entries.
 #   sb3-maddpg train --algo ddpg --scenario cologne8 --out runs/ddpg-cologne8
-# n_timesteps counts network decisions (as for MADDPG); SB3's own arguments (buffer_size,
+# n_timesteps counts network decisions, or full episodes ([N, episode]), as for MADDPG; SB3's own arguments (buffer_size,
 # learning_starts) count SB3 timesteps: one per light per decision.
 # Defaults are MADDPG's Table 1 where DDPG has the same parameter; noise_std is the std of the
 # Gaussian exploration noise on the scores.
 
 default:
-  n_timesteps: 10800  # 30 episodes of 360 decisions, as MADDPG's default
+  n_timesteps: [30, episode]  # 30 full episodes of the network, as MADDPG's default
   policy: MlpPolicy
   learning_rate: !!float 1e-3
   buffer_size: 100000

@@ -2,12 +2,12 @@
 # every light's phase through one Discrete action over the joint phase choices (the product of the
 # lights' phase counts, at most 65,536; use idqn beyond). Same env settings as MADDPG's entries.
 #   sb3-maddpg train --algo dqn --scenario cologne8 --out runs/dqn-cologne8
-# n_timesteps counts network decisions; SB3's own arguments count SB3 timesteps (the same here).
+# n_timesteps counts network decisions, or full episodes ([N, episode]); SB3's own arguments count SB3 timesteps (the same here).
 # Defaults follow RESCO's IDQN: batch 32, gamma 0.99, Adam lr 1e-3, epsilon 1 -> 0 over 80% of the
 # run, hard target update every 500 decisions, one update per decision.
 
 default:
-  n_timesteps: 10800  # 30 episodes of 360 decisions, as MADDPG's default
+  n_timesteps: [30, episode]  # 30 full episodes of the network, as MADDPG's default
   policy: MlpPolicy
   learning_rate: !!float 1e-3
   buffer_size: 100000

@@ -2,14 +2,14 @@
 # format, as configs/maddpg.yml): SB3's DQN on a SuperSuit vec env with one entry per light,
 # observations and actions padded to the largest light's. Same env settings as MADDPG's entries.
 #   sb3-maddpg train --algo idqn --scenario cologne8 --out runs/idqn-cologne8
-# n_timesteps counts network decisions (as for MADDPG); SB3's own arguments (buffer_size,
+# n_timesteps counts network decisions, or full episodes ([N, episode]), as for MADDPG; SB3's own arguments (buffer_size,
 # learning_starts, target_update_interval) count SB3 timesteps: one per light per decision.
 # Defaults follow RESCO's IDQN: batch 32, gamma 0.99, Adam lr 1e-3, epsilon 1 -> 0 over 80% of the
 # run, hard target update every 500 decisions (500 x lights timesteps), one update per decision
 # (RESCO's shared DQN), a 10,000-transition buffer per light.
 
 default:
-  n_timesteps: 10800  # 30 episodes of 360 decisions, as MADDPG's default
+  n_timesteps: [30, episode]  # 30 full episodes of the network, as MADDPG's default
   policy: MlpPolicy
   learning_rate: !!float 1e-3
   buffer_size: 100000

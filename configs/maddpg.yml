@@ -14,11 +14,11 @@
 # (the first policies would jam the network), the critics fit the TD error with the Huber loss (a
 # jam's TD errors are huge), and from episode 10 on every second episode's policy plays four held-out
 # SUMO seeds; the run keeps the best as best_model.zip (or a later policy within one standard error
-# of it). 30 episodes of 360 decisions (10 s). A gradient step trains every light's critic and actor,
+# of it). 30 episodes, whatever their length in decisions. A gradient step trains every light's critic and actor,
 # so its cost grows with the lights: `train_freq: auto` takes one step per decision for 1-2 lights,
 # every 2 for 3-4, 3 for 5-6, 4 from 7 on.
 default:
-  n_timesteps: 10800
+  n_timesteps: [30, episode]  # 30 full episodes of the network (10,800 decisions of an hour at 10 s)
   policy: MlpPolicy
   learning_rate: lin_1e-3  # 1e-3 decayed linearly to 0 over the run
   learning_starts: 360
@@ -34,8 +34,8 @@ default:
   policy_kwargs: "dict(critic_input='neighbours', share_actor=True, own_action_head=False)"
   validation:
     seeds: [1000, 1001, 1002, 1003]
-    start: 3600
-    every: 720
+    start: [10, episode]
+    every: [2, episode]
 
 # The entries below were tuned by hand before the default above existed; each names the keys in which it
 # differs from it (rl-zoo3, which reads an entry alone, gets the class defaults, Table 1, for the others).

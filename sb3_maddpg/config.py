@@ -43,7 +43,7 @@ from sb3_maddpg.maddpg.settings import FLAT_SETTINGS, ActorUpdate, CriticUpdate,
 SETTINGS_GROUPS = (Exploration, ActorUpdate, CriticUpdate)  # MADDPG's grouped settings, checked before a run starts
 
 SPECIAL_KEYS = {
-    "n_timesteps": int,
+    "n_timesteps": (int, list),  # network decisions, or [N, episode]
     "policy": str,
     "policy_kwargs": (str, dict),
     "env_kwargs": dict,
@@ -56,6 +56,51 @@ RESERVED = {"env", "seed", "tensorboard_log", "verbose", "_init_setup_model"}
 
 
 MAX_TIMESTEPS = 10**12  # far beyond any run; past it SB3's schedules lose their precision
+UNITS = ("step", "episode")  # what [N, unit] counts: network decisions, or full episodes of the network
+
+
+def decisions_problem(minimum: int) -> Callable[[Any], str | None]:
+    """A check of a count of network decisions: a whole number >= ``minimum``, or ``[N, 'episode']`` (N full
+    episodes; ``[N, 'step']``: N decisions), as SB3's ``train_freq`` is written.
+
+    :param minimum: the smallest allowed N
+    """
+    check = count(minimum, MAX_TIMESTEPS)
+
+    def problem(value: Any) -> str | None:
+        if isinstance(value, (list, tuple)) and len(value) == 2 and value[1] in UNITS:
+            value = value[0]
+        wrong = check(value)
+        return wrong and f"{wrong} (network decisions) or [N, 'episode'] (N full episodes)"
+
+    return problem
+
+
+def in_decisions(value: Any, episode: int) -> int:
+    """A count of network decisions given as a whole number or as ``[N, unit]`` (:func:`decisions_problem`).
+
+    :param value: the count
+    :param episode: the network decisions in one full episode of the network
+    """
+    if isinstance(value, (list, tuple)):
+        return whole(value[0]) * (episode if value[1] == "episode" else 1)
+    return whole(value)
+
+
+def budgets_in_decisions(hyperparams: Mapping[str, Any], episode: int) -> dict[str, Any]:
+    """Resolved hyperparameters whose budget (``n_timesteps``) and validation schedule (``start``, ``every``)
+    count network decisions, those given in episodes multiplied out: what a run records and trains with.
+
+    :param hyperparams: the output of :func:`resolve`
+    :param episode: the network decisions in one full episode of the network (``sb3_maddpg.envs.episode_decisions``)
+    """
+    out = dict(hyperparams)
+    if "n_timesteps" in out:
+        out["n_timesteps"] = in_decisions(out["n_timesteps"], episode)
+    if isinstance(out.get("validation"), Mapping):
+        fields = ("start", "every")
+        out["validation"] = {k: in_decisions(v, episode) if k in fields else v for k, v in out["validation"].items()}
+    return out
 
 
 def check_timesteps(value: Any, what: str = "--timesteps") -> int:
@@ -122,11 +167,13 @@ class ValidationSettings:
     tolerance: float = 1.0
 
     @classmethod
-    def from_config(cls, value: Mapping[str, Any], where: str) -> ValidationSettings:
+    def from_config(cls, value: Mapping[str, Any], where: str, episode: int = 1) -> ValidationSettings:
         """Check and read a ``validation`` entry; a ConfigError names what is wrong.
 
-        :param value: the entry (``seeds``, optional ``start``, ``every`` and ``tolerance``)
+        :param value: the entry (``seeds``, optional ``start``, ``every`` and ``tolerance``; ``start`` and
+            ``every`` in network decisions, or ``[N, episode]``)
         :param where: the file and key, for the message
+        :param episode: the network decisions in one full episode, for a ``start`` or ``every`` in episodes
         """
         if not isinstance(value, Mapping):
             raise ConfigError(
@@ -142,14 +189,15 @@ class ValidationSettings:
         if len(set(seeds)) != len(seeds):
             raise ConfigError(f"{where}: validation.seeds repeats a seed: {seeds!r}; list each seed once")
         start, every = value.get("start", 0), value.get("every", 1)
-        if not _is_count(start):
-            raise ConfigError(f"{where}: validation.start must be an integer >= 0 (network decisions), got {start!r}")
-        if not _is_count(every) or every < 1:
-            raise ConfigError(f"{where}: validation.every must be an integer >= 1 (network decisions), got {every!r}")
+        for name, given, minimum in (("start", start, 0), ("every", every, 1)):
+            problem = decisions_problem(minimum)(given)
+            if problem:
+                raise ConfigError(f"{where}: validation.{name} must be {problem}, got {given!r}")
         tolerance = value.get("tolerance", cls.tolerance)
         if isinstance(tolerance, bool) or not isinstance(tolerance, int | float) or not 0 <= tolerance < float("inf"):
             raise ConfigError(f"{where}: validation.tolerance must be a number >= 0 (standard errors), got {tolerance!r}")
-        return cls(tuple(int(s) for s in seeds), int(start), int(every), float(tolerance))
+        start, every = in_decisions(start, episode), in_decisions(every, episode)
+        return cls(tuple(int(s) for s in seeds), start, every, float(tolerance))
 
 
 def _is_count(value: Any) -> bool:
@@ -172,6 +220,11 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
             raise ConfigError(f"{where}: unknown key {key!r} for {algo_class.__name__}{did_you_mean(key, valid)}")
         expected = SPECIAL_KEYS.get(key)
         if key == "validation" and value is None:  # an entry's way to drop the default's validation
+            continue
+        if key == "n_timesteps":  # network decisions, or [N, episode]
+            problem = decisions_problem(1)(value)
+            if problem:
+                raise ConfigError(f"{where}: n_timesteps must be {problem}, got {value!r}")
             continue
         if key in COUNT_KEYS and isinstance(value, float) and value.is_integer():
             continue
@@ -219,7 +272,7 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
     if merged.get("validation", ()) is None:
         del merged["validation"]  # `validation: null`: this entry selects no model
     for key in COUNT_KEYS:
-        if key in merged:
+        if key in merged and not isinstance(merged[key], list):  # [N, episode] counts once the network is known
             merged[key] = int(merged[key])
     if "policy_kwargs" in merged:
         merged["policy_kwargs"] = _policy_kwargs(merged["policy_kwargs"], f"{source} [{scenario}]")
@@ -285,7 +338,7 @@ VALUE_CHECKS: dict[str, Callable[[Any], str | None]] = {
     "exploration_fraction": _in_range(0.0, 1.0),
     "exploration_initial_eps": _in_range(0.0, 1.0),
     "exploration_final_eps": _in_range(0.0, 1.0),
-    "n_timesteps": count(1, MAX_TIMESTEPS),
+    "n_timesteps": decisions_problem(1),
     "n_envs": count(1),
     "device": device_problem,
 }

@@ -11,6 +11,7 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecEnv
 
 from sb3_maddpg import config
+from sb3_maddpg.envs import Network, episode_decisions
 
 
 def default_value(algo_class: type[BaseAlgorithm], name: str) -> Any:
@@ -83,24 +84,28 @@ def build_model(
 def run_hyperparams(
     config_file: Path,
     config_key: str | None,
-    scenario: str | None,
+    network: str | Network,
     algo_class: type[BaseAlgorithm],
     env_kwargs: dict[str, Any] | None,
 ) -> tuple[dict[str, Any], str]:
-    """A new run's resolved hyperparameters (the entry ``config_key``, else the scenario's, else
-    ``default``; ``env_kwargs`` over the entry's) and where they come from, for messages.
+    """A new run's resolved hyperparameters (the entry ``config_key``, else the network's scenario's, else
+    ``default``; ``env_kwargs`` over the entry's; a budget or validation schedule in episodes counted in the
+    network's decisions) and where they come from, for messages.
 
     :param config_file: the hyperparameter YAML
     :param config_key: the entry asked for, if any
-    :param scenario: the catalogue scenario the run trains on, if any (its entry applies by default)
+    :param network: what the run trains on: a catalogue scenario (its entry applies by default) or a
+        :class:`~sb3_maddpg.envs.network.Network`
     :param algo_class: the SB3 algorithm class
     :param env_kwargs: env settings over the entry's (the command line's ``--begin``, ``--end``, ``--preset``)
     """
+    network = Network.of(network)
     data = config.load_file(config_file)
     if config_key is not None:
         config.check_key(data, config_key, str(config_file))
-    entry = config_key or scenario or "default"
+    entry = config_key or network.scenario or "default"
     hyperparams = config.resolve(data, entry, algo_class, source=str(config_file))
     config.check_env_settings(env_kwargs or {}, "env settings")
     hyperparams["env_kwargs"] = {**hyperparams["env_kwargs"], **(env_kwargs or {})}
+    hyperparams = config.budgets_in_decisions(hyperparams, episode_decisions(network, **hyperparams["env_kwargs"]))
     return hyperparams, f"{config_file} [{entry}]"

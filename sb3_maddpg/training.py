@@ -289,7 +289,7 @@ def _new(
     """A new run's start: its network, and its hyperparameters from its YAML entry."""
     net = Network.of(network)
     config_file = Path(config_file) if config_file else default_config_file(algo)
-    hyperparams, where = run_hyperparams(config_file, config_key, net.scenario, algo_class, env_kwargs)
+    hyperparams, where = run_hyperparams(config_file, config_key, net, algo_class, env_kwargs)
     n_timesteps = cfg.check_timesteps(timesteps if timesteps is not None else hyperparams.get("n_timesteps", 10_000))
     return _Start(net, hyperparams, hyperparams["env_kwargs"], n_timesteps, where, checkpoint_every, config_file)
 

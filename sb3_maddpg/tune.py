@@ -353,7 +353,7 @@ def tune(
     say = announce or (lambda line: None)
     net = Network.of(network)
     config_file = Path(config_file) if config_file else default_config_file("maddpg")
-    base, where = run_hyperparams(config_file, config_key, net.scenario, MADDPG, env_kwargs)
+    base, where = run_hyperparams(config_file, config_key, net, MADDPG, env_kwargs)
     base["n_timesteps"] = cfg.check_timesteps(timesteps if timesteps is not None else base.get("n_timesteps", 10_000))
     base["validation"] = _validation(base, where, say)
     key = net.scenario or "default"

@@ -7,13 +7,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
+from conftest import TINY_NET, TINY_ROUTES
 from stable_baselines3 import DQN
 
 from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.common.agent_layout import AgentLayout
 from sb3_maddpg.common.checks import ConfigError
+from sb3_maddpg.compare import learner_config, resolve_settings
 from sb3_maddpg.config import check_values
-from sb3_maddpg.envs import make_env
+from sb3_maddpg.envs import episode_decisions, make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.runner import evaluate
 from sb3_maddpg.maddpg import MADDPG
@@ -87,6 +90,22 @@ def test_the_default_holds_what_the_docs_say(tmp_path: Path) -> None:
     assert model.train_freq.frequency == 1  # cologne1's one light: a step per decision
 
 
+def test_the_default_counts_its_budget_and_validations_in_the_networks_episodes() -> None:
+    # 30 episodes, validated from the 10th every second one, whatever an episode's decisions (docs/defaults.md)
+    assert episode_decisions("arterial4x4") == 720  # an hour at 5 s decisions
+    hyperparams, _ = run_hyperparams(default_config_file("maddpg"), "default", "arterial4x4", MADDPG, None)
+    assert hyperparams["n_timesteps"] == 30 * 720
+    assert (hyperparams["validation"]["start"], hyperparams["validation"]["every"]) == (10 * 720, 2 * 720)
+    # your own files: the paper preset's 1 s decisions over the window asked for
+    own = Network(net_file=TINY_NET, route_files=(TINY_ROUTES,))
+    hyperparams, _ = run_hyperparams(default_config_file("maddpg"), "default", own, MADDPG, {"begin": 0, "end": 600})
+    assert hyperparams["n_timesteps"] == 30 * 600 and hyperparams["validation"]["start"] == 10 * 600
+    # compare trains every learner on MADDPG's budget, and each baseline's own default counts the same episodes
+    settings = resolve_settings("arterial4x4", ["fixed", "idqn", "ddpg", "maddpg"], [0], None, config_key="default")
+    assert settings["timesteps"] == 30 * 720
+    assert [learner_config(algo, "arterial4x4", "default")["n_timesteps"] for algo in ("idqn", "ddpg", "dqn")] == [21600] * 3
+
+
 def test_train_freq_auto_takes_a_gradient_step_per_two_lights_and_keeps_it_when_saved(tmp_path: Path) -> None:
     assert [auto_train_freq(n) for n in (1, 2, 3, 4, 5, 6, 7, 8, 16, 21)] == [1, 1, 2, 2, 3, 3, 4, 4, 4, 4]
     env = make_env("tiny", preset="resco")
@@ -104,12 +123,25 @@ def test_train_freq_auto_takes_a_gradient_step_per_two_lights_and_keeps_it_when_
 
 
 def test_a_short_training_on_tiny_with_the_default_beats_random_control_on_unseen_seeds(tmp_path: Path) -> None:
-    # the default entry (no tiny entry), with tiny's 50-episode budget: too short for its validation
+    # The default entry (no tiny entry) for tiny's 50 episodes, without its validation, which would play 84 tiny
+    # episodes and changes nothing in the training: model.zip is the default's final policy either way.
+    data = yaml.safe_load(default_config_file("maddpg").read_text())
+    data["default"]["validation"] = None
+    config = tmp_path / "maddpg.yml"
+    config.write_text(yaml.safe_dump(data))
     said: list[str] = []
     run = tmp_path / "run"
-    model = train("maddpg", "tiny", run, config_key="default", timesteps=1500, progress_bar=False, announce=said.append)
-    assert "1500 decisions, no validation (validation.start 3600 is past the budget)" in said[0]
-    assert not (run / "validation.csv").exists() and not (run / "best_model.zip").exists()
+    model = train(
+        "maddpg",
+        "tiny",
+        run,
+        config_file=config,
+        config_key="default",
+        timesteps=1500,
+        progress_bar=False,
+        announce=said.append,
+    )
+    assert "1500 decisions, torch on" in said[0] and not (run / "validation.csv").exists()
     seeds = (7001, 7002)  # neither a training episode's nor a validation seed
     learned = np.mean([evaluate(str(model), "tiny", seed=s)["delay_mean"] for s in seeds])
     random = np.mean([evaluate("random", "tiny", seed=s)["delay_mean"] for s in seeds])

@@ -61,7 +61,11 @@ def test_shipped_config_resolves_for_every_entry() -> None:
     ("entry", "match"),
     [
         ({"batch_sise": 32}, r"unknown key 'batch_sise'.*did you mean 'batch_size'"),
-        ({"n_timesteps": "many"}, r"n_timesteps must be int"),
+        ({"n_timesteps": "many"}, r"n_timesteps must be a whole number >= 1 .*\(network decisions\) or \[N, 'episode'\]"),
+        (
+            {"n_timesteps": [30, "episodes"]},
+            r"n_timesteps must be .* \(N full episodes\), got \[30, 'episodes'\]",
+        ),
         ({"env_kwargs": ["resco"]}, r"env_kwargs must be dict"),
         ({"policy_kwargs": "dict(net_arch=[64,"}, r"policy_kwargs .* is not a valid expression"),
         ({"n_envs": 0}, r"n_envs must be a whole number >= 1"),
@@ -211,7 +215,7 @@ def test_config_accepts_rl_zoo_floats_and_either_key_form() -> None:
     resolved = cfg.resolve(data, "sb3_maddpg/tiny-v0", MADDPG)
     assert resolved["n_timesteps"] == 1000 and isinstance(resolved["n_timesteps"], int)
     assert resolved["batch_size"] == 16
-    with pytest.raises(cfg.ConfigError, match="n_timesteps must be int"):
+    with pytest.raises(cfg.ConfigError, match="n_timesteps must be a whole number >= 1"):
         cfg.resolve({"tiny": {"n_timesteps": 10.5}}, "tiny", MADDPG)
 
 

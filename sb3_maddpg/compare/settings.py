@@ -63,16 +63,20 @@ def parse_seeds(value: str | Sequence[int]) -> list[int]:
     return list(dict.fromkeys(seeds))
 
 
-def learner_config(algo: str, scenario: str | None, config_key: str | None = None) -> dict[str, Any]:
-    """A learner's hyperparameters for a scenario, resolved as ``train`` resolves them.
+def learner_config(
+    algo: str, network: str | Network, config_key: str | None = None, env_kwargs: Mapping[str, Any] | None = None
+) -> dict[str, Any]:
+    """A learner's hyperparameters for a network, resolved as ``train`` resolves them.
 
     :param algo: a registered learner's name
-    :param scenario: the catalogue scenario, or None for your own files (the ``default`` entry)
+    :param network: a catalogue scenario (its entry applies) or a :class:`~sb3_maddpg.envs.network.Network`
+        (your own files: the ``default`` entry)
     :param config_key: the entry of ``configs/<algo>.yml`` to use instead of the scenario's (``default``: no
         scenario entry)
+    :param env_kwargs: env settings over the entry's (a budget in episodes counts the episodes they make)
     """
     algo_class = algos.algo_spec(algo).load_class()
-    return run_hyperparams(algos.default_config_file(algo), config_key, scenario, algo_class, None)[0]
+    return run_hyperparams(algos.default_config_file(algo), config_key, network, algo_class, dict(env_kwargs or {}))[0]
 
 
 def resolve_settings(
@@ -93,21 +97,20 @@ def resolve_settings(
     :param config_key: every learner's entry in its ``configs/<algo>.yml`` (None: the scenario's, else ``default``)
     """
     network = Network.of(network)
-    scenario = network.scenario
-    reference = learner_config("maddpg", scenario, config_key)
     overrides = dict(env_kwargs or {})
-    cfg.check_env_settings(overrides, "env settings")
-    env_kwargs = {**reference["env_kwargs"], **overrides}
+    reference = learner_config("maddpg", network, config_key, overrides)
+    env_kwargs = reference["env_kwargs"]
     budget = int(timesteps if timesteps is not None else reference.get("n_timesteps", 10_000))
     budget = cfg.check_timesteps(budget)
     for algo in (c for c in controllers if c in algos.ALGOS):
-        own = {**learner_config(algo, scenario, config_key)["env_kwargs"], **overrides}
+        own = learner_config(algo, network, config_key, overrides)["env_kwargs"]
         if own != env_kwargs:
             raise cfg.ConfigError(
                 f"configs/{algo}.yml asks for env settings {own} on {network.label}, but the comparison runs every "
                 f"controller under configs/maddpg.yml's {env_kwargs}: make the two entries' env_kwargs agree"
             )
-    source = f"configs/maddpg.yml [{config_key or scenario or 'default'}]" + (" and the command line" if overrides else "")
+    entry = config_key or network.scenario or "default"
+    source = f"configs/maddpg.yml [{entry}]" + (" and the command line" if overrides else "")
     return {
         "scenario": network.label,
         "network": network.record(),
@@ -165,7 +168,7 @@ def expected_hyperparams(algo: str, settings: Mapping[str, Any]) -> dict[str, An
     hyperparams, _ = run_hyperparams(
         algos.default_config_file(algo),
         settings.get("config_key"),
-        settings["network"]["scenario"],
+        Network.from_record(settings["network"], "the comparison's settings"),
         algo_class,
         dict(settings["env_overrides"]),
     )

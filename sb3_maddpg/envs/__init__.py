@@ -12,7 +12,7 @@ from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.scenarios import PRESETS, Scenario, catalogue, get_scenario
 
 if TYPE_CHECKING:
-    from sb3_maddpg.envs.joint_env import JointTrafficEnv, make_env, make_parallel_env
+    from sb3_maddpg.envs.joint_env import JointTrafficEnv, episode_decisions, make_env, make_parallel_env
     from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
 
 __all__ = [
@@ -25,6 +25,7 @@ __all__ = [
     "SimulationWarning",
     "TrafficSignalEnv",
     "catalogue",
+    "episode_decisions",
     "get_scenario",
     "make_env",
     "make_parallel_env",
@@ -34,6 +35,7 @@ __all__ = [
 # reading the catalogue (the CLI's `scenarios`, its argument checks) stays fast.
 _LAZY = {
     "JointTrafficEnv": "sb3_maddpg.envs.joint_env",
+    "episode_decisions": "sb3_maddpg.envs.joint_env",
     "make_env": "sb3_maddpg.envs.joint_env",
     "make_parallel_env": "sb3_maddpg.envs.joint_env",
     "TrafficSignalEnv": "sb3_maddpg.envs.traffic_env",

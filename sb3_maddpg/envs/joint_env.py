@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -10,8 +11,8 @@ import numpy as np
 
 from sb3_maddpg.common.agent_layout import AgentLayout
 from sb3_maddpg.envs.network import Network
-from sb3_maddpg.envs.scenarios import preset_settings
-from sb3_maddpg.envs.traffic_env import TrafficSignalEnv
+from sb3_maddpg.envs.scenarios import preset_settings, read_sumocfg
+from sb3_maddpg.envs.traffic_env import DELTA_TIME, TrafficSignalEnv, episode_decisions_in, episode_window
 
 
 class JointTrafficEnv(gym.Env):
@@ -93,11 +94,35 @@ def make_parallel_env(
     :param kwargs: further TrafficSignalEnv arguments; they override the scenario and preset
     """
     network = Network.of(scenario, net_file=net_file, route_file=route_file, sumocfg=sumocfg, tls_ids=tls_ids)
+    return TrafficSignalEnv(**_env_arguments(network, preset, kwargs))
+
+
+def _env_arguments(network: Network, preset: str | None, kwargs: Mapping[str, Any]) -> dict[str, Any]:
+    """TrafficSignalEnv's arguments for a network: its scenario's settings under the preset (your files:
+    the preset's), its files, then ``kwargs``."""
     if network.entry is not None:
         base = network.entry.env_kwargs(preset)
     else:
         base = {**preset_settings(preset or "paper"), "name": network.label}
-    return TrafficSignalEnv(**{**base, **network.env_kwargs(), **kwargs})
+    return {**base, **network.env_kwargs(), **kwargs}
+
+
+def episode_decisions(scenario: str | Network | None = None, *, preset: str | None = None, **kwargs: Any) -> int:
+    """The decisions in one full episode of the env that :func:`make_parallel_env` builds from these
+    arguments: (end - begin) / delta_time, rounded up (a gridlocked episode ends sooner). What a
+    budget given in episodes (``[30, episode]``) counts; no simulation starts.
+
+    :param scenario: a catalogue name or a :class:`~sb3_maddpg.envs.network.Network`; None with your files
+    :param preset: the preset (default: the scenario's own, or ``"paper"`` for your files)
+    :param kwargs: ``net_file``, ``route_file``, ``sumocfg``, ``tls_ids`` and TrafficSignalEnv arguments
+    """
+    files = {key: kwargs.pop(key, None) for key in ("net_file", "route_file", "sumocfg", "tls_ids")}
+    arguments = _env_arguments(Network.of(scenario, **files), preset, kwargs)
+    in_config = (None, None)
+    if arguments.get("sumocfg") is not None:
+        in_config = read_sumocfg(Path(arguments["sumocfg"]))[2:]
+    begin, end = episode_window(arguments.get("begin"), arguments.get("end"), *in_config)
+    return episode_decisions_in(begin, end, arguments.get("delta_time", DELTA_TIME))
 
 
 def make_env(scenario: str | Network | None = None, **kwargs: Any) -> JointTrafficEnv:

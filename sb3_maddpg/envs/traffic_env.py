@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import functools
+import math
 import subprocess
 import warnings
 from collections.abc import Mapping, Sequence
@@ -49,6 +50,34 @@ def _positive_int(name: str, value: Any, minimum: int) -> int:
     if not whole or value < minimum:
         raise ScenarioError(f"{name}={value!r} is invalid: it must be a whole number of seconds >= {minimum}")
     return int(value)
+
+
+DELTA_TIME = 5  # seconds between decisions, where neither the scenario, its preset nor the caller says
+EPISODE_SECONDS = 3600  # an episode's length where neither the caller nor a .sumocfg gives its end
+
+
+def episode_window(begin: Any, end: Any, cfg_begin: float | None = None, cfg_end: float | None = None) -> tuple[int, int]:
+    """An episode's begin and end in simulation seconds: those given, else a .sumocfg's, else 0 and
+    begin + :data:`EPISODE_SECONDS`.
+
+    :param begin: the begin asked for (None: the config's)
+    :param end: the end asked for (None: the config's)
+    :param cfg_begin: the .sumocfg's begin, if any
+    :param cfg_end: the .sumocfg's end, if any
+    """
+    begin = _positive_int("begin", begin if begin is not None else (cfg_begin or 0), 0)
+    return begin, _positive_int("end", end if end is not None else (cfg_end or begin + EPISODE_SECONDS), 0)
+
+
+def episode_decisions_in(begin: int, end: int, delta_time: Any) -> int:
+    """The decisions of a full episode from ``begin`` to ``end`` every ``delta_time`` seconds (the last one
+    cut at the end), at least 1.
+
+    :param begin: the episode's begin (s)
+    :param end: its end (s)
+    :param delta_time: seconds between decisions
+    """
+    return max(1, math.ceil((end - begin) / _positive_int("delta_time", delta_time, 1)))
 
 
 def _structure_args(args: list[str]) -> tuple[str, ...]:
@@ -180,7 +209,7 @@ class TrafficSignalEnv(ParallelEnv):
         tls_ids: Sequence[str] | None = None,
         begin: int | None = None,
         end: int | None = None,
-        delta_time: int = 5,
+        delta_time: int = DELTA_TIME,
         yellow_time: int = 3,
         min_green: int = 5,
         max_green: int | None = None,
@@ -203,8 +232,7 @@ class TrafficSignalEnv(ParallelEnv):
     ) -> None:
         net, routes, cfg_begin, cfg_end = self._resolve_inputs(net_file, route_file, sumocfg)
         self.name = name or (Path(sumocfg).stem if sumocfg else net.name.removesuffix(".net.xml"))
-        self.begin = _positive_int("begin", begin if begin is not None else (cfg_begin or 0), 0)
-        self.end = _positive_int("end", end if end is not None else (cfg_end or self.begin + 3600), 0)
+        self.begin, self.end = episode_window(begin, end, cfg_begin, cfg_end)
         self.delta_time = _positive_int("delta_time", delta_time, 1)
         self.yellow_time = _positive_int("yellow_time", yellow_time, 0)
         self.min_green = _positive_int("min_green", min_green, 0)

@@ -33,7 +33,7 @@ from stable_baselines3.common.type_aliases import TrainFrequencyUnit
 
 from sb3_maddpg.algos import algo_spec, default_config_file
 from sb3_maddpg.config import ConfigError, ValidationSettings
-from sb3_maddpg.envs.network import Network
+from sb3_maddpg.envs import Network, episode_decisions
 from sb3_maddpg.evaluation.runner import evaluate
 from sb3_maddpg.learning_curve import curve_totals
 from sb3_maddpg.model_builder import build_model, run_hyperparams
@@ -41,7 +41,6 @@ from sb3_maddpg.training_env import make_training_venv
 from sb3_maddpg.validation import validation_seconds
 
 RESCO = ("cologne1", "cologne3", "cologne8", "ingolstadt1", "ingolstadt7", "ingolstadt21", "grid4x4", "arterial4x4")
-DECISIONS = 360  # an episode of every RESCO network: 3600 s at 10 s decisions
 RULES = ("fixed", "max-pressure")
 
 
@@ -58,6 +57,7 @@ class LearnerCost(NamedTuple):
     step: float  # seconds per gradient step
     steps_per_decision: float  # gradient steps per network decision (the entry's train_freq, gradient_steps)
     validation: ValidationSettings | None  # the entry's validation
+    decisions: int  # the decisions of one episode of the network (arterial4x4: 720, at 5 s)
 
 
 def update_cost(algo: str, scenario: str, fill: int = 200, steps: int = 20) -> LearnerCost | None:
@@ -79,6 +79,7 @@ def update_cost(algo: str, scenario: str, fill: int = 200, steps: int = 20) -> L
         return None
     try:
         per_decision = venv.num_envs
+        decisions = episode_decisions(scenario, **hyperparams["env_kwargs"])
         hyperparams["learning_starts"] = fill * per_decision
         with tempfile.TemporaryDirectory() as tmp:
             model = build_model(algo_class, hyperparams, venv, 0, 0, Path(tmp), where)
@@ -92,26 +93,27 @@ def update_cost(algo: str, scenario: str, fill: int = 200, steps: int = 20) -> L
             # transitions count once per env, a light's with per-light learners) or episodes; gradient_steps -1:
             # one per transition
             in_episodes = model.train_freq.unit == TrainFrequencyUnit.EPISODE
-            every = model.train_freq.frequency * (DECISIONS if in_episodes else 1)
+            every = model.train_freq.frequency * (decisions if in_episodes else 1)
             gradient_steps = model.gradient_steps if model.gradient_steps >= 0 else every * per_decision
             settings = ValidationSettings.from_config(validation, where) if validation else None
-            return LearnerCost(step, gradient_steps / every, settings)
+            return LearnerCost(step, gradient_steps / every, settings, decisions)
     finally:
         venv.close()
 
 
-def validation_episodes(settings: ValidationSettings | None, episodes: int) -> int:
+def validation_episodes(settings: ValidationSettings | None, episodes: int, decisions: int) -> int:
     """The episodes a training of ``episodes`` plays to validate: an episode per seed at each validation
     (episode ends from ``start`` decisions on, ``every`` apart, and the last policy).
 
     :param settings: the entry's validation (None: none)
     :param episodes: the training's episodes
+    :param decisions: the decisions of one episode
     """
-    if settings is None or episodes * DECISIONS < settings.start:
+    if settings is None or episodes * decisions < settings.start:
         return 0
     validations, due = 0, settings.start
-    for end in range(DECISIONS, episodes * DECISIONS + 1, DECISIONS):
-        if end >= due or end == episodes * DECISIONS:
+    for end in range(decisions, episodes * decisions + 1, decisions):
+        if end >= due or end == episodes * decisions:
             validations, due = validations + 1, end + settings.every
     return validations * len(settings.seeds)
 
@@ -157,11 +159,13 @@ def main() -> None:
     for network in networks:
         episode = episode_seconds(network)
         updates = {a: update_cost(a, network) for a in algos}
-        costs = {a: episode + DECISIONS * u.steps_per_decision * u.step for a, u in updates.items() if u is not None}
+        costs = {a: episode + u.decisions * u.steps_per_decision * u.step for a, u in updates.items() if u is not None}
         per_episode[network] = costs
         # a training's validations play in a process beside it, which on a cluster shares the task's CPU
         totals = {
-            a: args.episodes * costs[a] + validation_episodes(updates[a].validation, args.episodes) * episode for a in costs
+            a: args.episodes * costs[a] + validation_episodes(u.validation, args.episodes, u.decisions) * episode
+            for a, u in updates.items()
+            if u is not None
         }
         cells = "  ".join(
             f"{u.step * 1000:>9.1f} ({u.steps_per_decision:.2f})" if u is not None else f"{'-':>17}" for u in updates.values()

@@ -284,7 +284,9 @@ def cmd_import_osm(args: argparse.Namespace, console: Console) -> None:
     console.print(f"wrote {built['net']} ({len(lights)} traffic lights: {shown})", soft_wrap=True)
     console.print(f"wrote {built['routes']} ({built['vehicles']} vehicles, seed {args.seed})", soft_wrap=True)
     console.print(f"wrote {built['config']}", soft_wrap=True)
-    console.print(f"train on it: sb3-maddpg train --sumocfg {built['config']} --out runs/my-map", soft_wrap=True)
+    # the resco preset's 10 s decisions, on which the default was measured (the paper's 1 s: ten times the decisions)
+    hint = f"sb3-maddpg train --sumocfg {built['config']} --preset resco --out runs/my-map"
+    console.print(f"train on it: {hint}", soft_wrap=True)
 
 
 class Terminated(KeyboardInterrupt):

@@ -87,20 +87,32 @@ def in_decisions(value: Any, episode: int) -> int:
     return whole(value)
 
 
-def budgets_in_decisions(hyperparams: Mapping[str, Any], episode: int) -> dict[str, Any]:
+def budgets_in_decisions(hyperparams: Mapping[str, Any], episode: int, where: str = "config") -> dict[str, Any]:
     """Resolved hyperparameters whose budget (``n_timesteps``) and validation schedule (``start``, ``every``)
     count network decisions, those given in episodes multiplied out: what a run records and trains with.
 
     :param hyperparams: the output of :func:`resolve`
     :param episode: the network decisions in one full episode of the network (``sb3_maddpg.envs.episode_decisions``)
+    :param where: the file and key, for messages
     """
     out = dict(hyperparams)
     if "n_timesteps" in out:
-        out["n_timesteps"] = in_decisions(out["n_timesteps"], episode)
+        out["n_timesteps"] = _counted(f"{where}: n_timesteps", out["n_timesteps"], episode)
     if isinstance(out.get("validation"), Mapping):
         fields = ("start", "every")
-        out["validation"] = {k: in_decisions(v, episode) if k in fields else v for k, v in out["validation"].items()}
+        given = out["validation"].items()
+        out["validation"] = {k: _counted(f"{where}: validation.{k}", v, episode) if k in fields else v for k, v in given}
     return out
+
+
+def _counted(name: str, value: Any, episode: int) -> int:
+    decisions = in_decisions(value, episode)
+    if decisions > MAX_TIMESTEPS:
+        raise ConfigError(
+            f"{name} {value!r} is {decisions:.3g} network decisions ({episode} an episode), past {MAX_TIMESTEPS:.0e}: "
+            "give fewer"
+        )
+    return decisions
 
 
 def check_timesteps(value: Any, what: str = "--timesteps") -> int:
@@ -272,7 +284,7 @@ def resolve(data: Mapping[str, Any], scenario: str, algo_class: type, source: st
     if merged.get("validation", ()) is None:
         del merged["validation"]  # `validation: null`: this entry selects no model
     for key in COUNT_KEYS:
-        if key in merged and not isinstance(merged[key], list):  # [N, episode] counts once the network is known
+        if key in merged and not isinstance(merged[key], (list, tuple)):  # [N, episode]: counted once the network is known
             merged[key] = int(merged[key])
     if "policy_kwargs" in merged:
         merged["policy_kwargs"] = _policy_kwargs(merged["policy_kwargs"], f"{source} [{scenario}]")

@@ -107,5 +107,6 @@ def run_hyperparams(
     hyperparams = config.resolve(data, entry, algo_class, source=str(config_file))
     config.check_env_settings(env_kwargs or {}, "env settings")
     hyperparams["env_kwargs"] = {**hyperparams["env_kwargs"], **(env_kwargs or {})}
-    hyperparams = config.budgets_in_decisions(hyperparams, episode_decisions(network, **hyperparams["env_kwargs"]))
-    return hyperparams, f"{config_file} [{entry}]"
+    where = f"{config_file} [{entry}]"
+    hyperparams = config.budgets_in_decisions(hyperparams, episode_decisions(network, **hyperparams["env_kwargs"]), where)
+    return hyperparams, where

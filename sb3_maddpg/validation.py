@@ -7,7 +7,8 @@ and evaluation seeds. An entry such as ::
     validation:
       seeds: [1000, 1001]  # SUMO seeds of the validation episodes
       start: 3600          # first validation after this many network decisions
-      every: 360           # and then every this many (validations run when an episode ends)
+      every: 360           # and then every this many (validations run when an episode ends);
+                           # either also in full episodes of the network: [2, episode]
       tolerance: 1.0       # standard errors: a later policy this close to the lowest mean is kept instead
 
 makes ``sb3-maddpg train`` play the current policy deterministically on each seed, append a row to

@@ -15,7 +15,7 @@ from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.common.agent_layout import AgentLayout
 from sb3_maddpg.common.checks import ConfigError
 from sb3_maddpg.compare import learner_config, resolve_settings
-from sb3_maddpg.config import check_values
+from sb3_maddpg.config import budgets_in_decisions, check_values
 from sb3_maddpg.envs import episode_decisions, make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.runner import evaluate
@@ -104,6 +104,8 @@ def test_the_default_counts_its_budget_and_validations_in_the_networks_episodes(
     settings = resolve_settings("arterial4x4", ["fixed", "idqn", "ddpg", "maddpg"], [0], None, config_key="default")
     assert settings["timesteps"] == 30 * 720
     assert [learner_config(algo, "arterial4x4", "default")["n_timesteps"] for algo in ("idqn", "ddpg", "dqn")] == [21600] * 3
+    with pytest.raises(ConfigError, match=r"x \[default\]: n_timesteps \[2000000000, 'episode'\] is 1.44e\+12 network"):
+        budgets_in_decisions({"n_timesteps": [2 * 10**9, "episode"]}, 720, "x [default]")
 
 
 def test_train_freq_auto_takes_a_gradient_step_per_two_lights_and_keeps_it_when_saved(tmp_path: Path) -> None:

@@ -25,7 +25,7 @@ import pytest
 import sumo
 import torch as th
 
-from sb3_maddpg.common.threads import use_free_cores
+from sb3_maddpg.common.threads import given_threads, pin_threads, usable_cores, use_free_cores
 from sb3_maddpg.envs import JointTrafficEnv, TrafficSignalEnv, make_env, make_parallel_env
 from sb3_maddpg.envs import sumo as sumo_module
 
@@ -142,11 +142,23 @@ def run_episode(env: JointTrafficEnv, policy: Callable[[np.ndarray], Any], seed:
     return history
 
 
+def pytest_xdist_auto_num_workers(config: pytest.Config) -> int:
+    """``-n auto``: a worker per core this process may use (its CPU affinity within a container's CPU quota),
+    not per core of the machine."""
+    return usable_cores()
+
+
 @pytest.fixture(autouse=True, scope="session")
 def threads_from_free_cores() -> None:
     """The in-process trainings use the cores the machine leaves free, as the package's commands do (the
-    suite on a busy machine runs at one-thread speed without OMP_NUM_THREADS)."""
-    use_free_cores()
+    suite on a busy machine runs at one-thread speed without OMP_NUM_THREADS). Under pytest-xdist the
+    workers share the cores: each takes its share for good (``pin_threads``, which its subprocesses keep),
+    as compare's workers do, rather than all reading the same idle load average at once."""
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    if workers > 1 and given_threads() is None:
+        pin_threads(max(1, usable_cores() // workers))
+    else:
+        use_free_cores()
 
 
 @pytest.fixture(autouse=True, scope="session")

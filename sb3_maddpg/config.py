@@ -179,13 +179,32 @@ class ValidationSettings:
     tolerance: float = 1.0
 
     @classmethod
-    def from_config(cls, value: Mapping[str, Any], where: str, episode: int = 1) -> ValidationSettings:
-        """Check and read a ``validation`` entry; a ConfigError names what is wrong.
+    def from_config(cls, value: Mapping[str, Any], where: str) -> ValidationSettings:
+        """Read a resolved ``validation`` entry, whose ``start`` and ``every`` count network decisions (an
+        entry's ``[N, episode]`` counted for its network: :func:`budgets_in_decisions`); a ConfigError names
+        what is wrong.
 
-        :param value: the entry (``seeds``, optional ``start``, ``every`` and ``tolerance``; ``start`` and
-            ``every`` in network decisions, or ``[N, episode]``)
+        :param value: the entry (``seeds``, optional ``start``, ``every`` and ``tolerance``)
         :param where: the file and key, for the message
-        :param episode: the network decisions in one full episode, for a ``start`` or ``every`` in episodes
+        """
+        cls.check(value, where)
+        schedule = {name: value.get(name, default) for name, default in (("start", cls.start), ("every", cls.every))}
+        for name, given in schedule.items():
+            if isinstance(given, (list, tuple)) and given[1] == "episode":
+                raise ConfigError(
+                    f"{where}: validation.{name} {given!r} counts episodes: count them for the network first "
+                    "(sb3_maddpg.model_builder.run_hyperparams)"
+                )
+        start, every = (in_decisions(schedule[name], 1) for name in ("start", "every"))  # whole numbers or [N, step]
+        return cls(tuple(int(s) for s in value["seeds"]), start, every, float(value.get("tolerance", cls.tolerance)))
+
+    @staticmethod
+    def check(value: Any, where: str) -> None:
+        """Raise a ConfigError naming what is wrong in a ``validation`` entry (``start`` and ``every`` in network
+        decisions or ``[N, episode]``).
+
+        :param value: the entry
+        :param where: the file and key, for the message
         """
         if not isinstance(value, Mapping):
             raise ConfigError(
@@ -205,11 +224,9 @@ class ValidationSettings:
             problem = decisions_problem(minimum)(given)
             if problem:
                 raise ConfigError(f"{where}: validation.{name} must be {problem}, got {given!r}")
-        tolerance = value.get("tolerance", cls.tolerance)
+        tolerance = value.get("tolerance", ValidationSettings.tolerance)
         if isinstance(tolerance, bool) or not isinstance(tolerance, int | float) or not 0 <= tolerance < float("inf"):
             raise ConfigError(f"{where}: validation.tolerance must be a number >= 0 (standard errors), got {tolerance!r}")
-        start, every = in_decisions(start, episode), in_decisions(every, episode)
-        return cls(tuple(int(s) for s in seeds), start, every, float(tolerance))
 
 
 def _is_count(value: Any) -> bool:
@@ -244,7 +261,7 @@ def check_entry(entry: Mapping[str, Any], algo_class: type, where: str) -> None:
             names = " or ".join(t.__name__ for t in (expected if isinstance(expected, tuple) else (expected,)))
             raise ConfigError(f"{where}: {key} must be {names}, got {value!r}")
         if key == "validation":
-            ValidationSettings.from_config(value, where)
+            ValidationSettings.check(value, where)  # an [N, episode] schedule is counted once the network is known
 
 
 def _policy_kwargs(value: str | dict, where: str) -> dict[str, Any]:

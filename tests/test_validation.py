@@ -214,6 +214,15 @@ def test_bad_validation_entries_are_named(validation: object, match: str) -> Non
         cfg.resolve({"tiny": {"validation": validation}}, "tiny", MADDPG)
 
 
+def test_a_schedule_in_episodes_is_read_only_once_counted_for_a_network() -> None:
+    entry = {"seeds": [1], "start": [10, "episode"], "every": [2, "episode"]}
+    cfg.ValidationSettings.check(entry, "x [tiny]")  # a valid entry, as written in a file
+    with pytest.raises(cfg.ConfigError, match=r"x \[tiny\]: validation.start \[10, 'episode'\] counts episodes"):
+        cfg.ValidationSettings.from_config(entry, "x [tiny]")
+    counted = cfg.budgets_in_decisions({"validation": entry}, 30)["validation"]
+    assert cfg.ValidationSettings.from_config(counted, "x [tiny]") == cfg.ValidationSettings((1,), start=300, every=60)
+
+
 def test_an_entry_drops_the_defaults_validation_with_null() -> None:
     data = {"default": {"validation": {"seeds": [1000], "start": 30}}, "tiny": {"validation": None}}
     assert "validation" not in cfg.resolve(data, "tiny", MADDPG)

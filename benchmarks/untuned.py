@@ -9,12 +9,12 @@ MADDPG's default validates on seeds 1000-1003). Learners that validate are evalu
 evaluation episodes, each learner's training minutes per seed, and the issue's targets::
 
     python benchmarks/untuned.py --scenarios cologne3 --seeds 0 --out runs/untuned
-    python benchmarks/untuned.py --out runs/untuned --jobs 2       # all eight networks, 3 seeds
+    python benchmarks/untuned.py --out runs/untuned --jobs 2       # all nine networks, 3 seeds
 
 Every budget is the default's (``n_timesteps: [30, episode]``: 10,800 decisions, arterial4x4's 21,600), except grid4x4's,
-which keeps the 100 episodes its tuned entry trains for. On the three tuned networks (cologne8,
-grid4x4, ingolstadt21) only MADDPG trains: its target is its tuned entry's mean. A scenario already
-complete in OUT is only re-tabulated.
+which keeps the 100 episodes its tuned entry trained for, and paper-standin plays its entry's 10 s decisions. On
+the four networks that had a tuned entry (cologne8, grid4x4, ingolstadt21, paper-standin) only MADDPG trains:
+its target is that entry's mean. A scenario already complete in OUT is only re-tabulated.
 
 An evaluation episode is **jammed** when its average delay is over twice fixed-time's on the same
 seed, or when vehicles arrived in its last ten minutes at under a quarter of fixed-time's rate on
@@ -37,9 +37,11 @@ from rich.table import Table
 from sb3_maddpg.compare import compare, format_cell
 
 UNTUNED = ("cologne1", "cologne3", "ingolstadt1", "ingolstadt7", "arterial4x4")
-TUNED = {"cologne8": 18.60, "grid4x4": 32.48, "ingolstadt21": 58.67}  # the tuned entries' 3-seed means (s/veh)
+# the former tuned entries' 3-seed means (s/veh)
+TUNED = {"cologne8": 18.60, "grid4x4": 32.48, "ingolstadt21": 58.67, "paper-standin": 88.68}
 RESCO_IDQN = {"cologne3": 23.99, "cologne8": 22.06, "ingolstadt21": 59.64, "grid4x4": 32.95}
 BUDGETS = {"grid4x4": 36000}  # grid4x4 keeps its 100 episodes; the others get the default's budget
+ENV_KWARGS = {"paper-standin": {"delta_time": 10}}  # its entry's: the paper preset's 1 s decisions are 10x the budget
 LEARNERS = ("idqn", "ddpg", "maddpg")
 RULES = ("fixed", "max-pressure")
 LAST_MINUTES = 10  # the end of the episode over which draining is judged
@@ -88,7 +90,9 @@ def verdicts(scenario: str, rows: dict[str, dict], locked: dict[str, list[int]])
     lines = []
     if scenario in TUNED:
         target = 1.05 * TUNED[scenario]
-        lines.append(f"MADDPG {maddpg:.2f} within 5% of the tuned entry's {TUNED[scenario]:.2f}: {_met(maddpg <= target)}")
+        lines.append(
+            f"MADDPG {maddpg:.2f} within 5% of the former tuned entry's {TUNED[scenario]:.2f}: {_met(maddpg <= target)}"
+        )
     else:
         rules = all(maddpg < delay[c] for c in RULES if c in delay)
         lines.append(f"MADDPG below fixed-time and max-pressure: {_met(rules)}")
@@ -125,12 +129,13 @@ def main() -> None:
     notes = []
     for scenario in args.scenarios.split(","):
         out = Path(args.out) / scenario
-        trained = [a for a in learners if a == "maddpg" or scenario not in TUNED]  # the tuned three: MADDPG's target
+        trained = [a for a in learners if a == "maddpg" or scenario not in TUNED]  # the formerly tuned: MADDPG's target
         result = compare(
             scenario,
             [*RULES, *trained],
             out,
             seeds=args.seeds,
+            env_kwargs=ENV_KWARGS.get(scenario),
             timesteps=BUDGETS.get(scenario),
             load_best=True,
             config_key="default",

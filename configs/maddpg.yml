@@ -37,8 +37,10 @@ default:
     start: [10, episode]
     every: [2, episode]
 
-# The entries below were tuned by hand before the default above existed; each names the keys in which it
-# differs from it (rl-zoo3, which reads an entry alone, gets the class defaults, Table 1, for the others).
+# Each entry below names the keys in which it differs from the default (rl-zoo3, which reads an entry
+# alone, gets the class defaults, Table 1, for the others): `paper` is the paper's algorithm, tiny the
+# test suite's; the networks' entries hold a budget and env settings, except ingolstadt21's, tuned by hand
+# before the default existed (the default does not yet match it there: docs/defaults.md).
 paper:
   n_timesteps: 3600000  # 1,000 episodes of 3,600 one-second steps, as in the paper
   buffer_size: 100000
@@ -94,17 +96,10 @@ sb3_maddpg/grid4x4-v0:
   policy: MlpPolicy
 
 sb3_maddpg/paper-standin-v0:
-  # Decisions every 10 s instead of the paper's 1 s (the paper's 4 s yellow and 5 s min green stay):
-  # 30 episodes of 360 decisions. The critics fit the TD error with the Huber loss, which bounds the
-  # pull of the large TD errors of a gridlocked network.
+  # The default's settings, with decisions every 10 s instead of the paper's 1 s (the paper's 4 s
+  # yellow and 5 s min green stay): 30 episodes of 360 decisions.
   n_timesteps: 10800
   policy: MlpPolicy
-  learning_starts: 360
-  exploration: {fraction: 0.0, initial_eps: 0.0}
-  actor_update: {gradient: gumbel}
-  train_freq: 1
-  policy_kwargs: "dict()"
-  validation: null
   env_kwargs:
     delta_time: 10
 

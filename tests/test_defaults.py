@@ -90,6 +90,20 @@ def test_the_default_holds_what_the_docs_say(tmp_path: Path) -> None:
     assert model.train_freq.frequency == 1  # cologne1's one light: a step per decision
 
 
+NETWORKS = ("cologne8", "grid4x4", "paper-standin")  # the catalogue networks with an entry (ingolstadt21's is still tuned)
+
+
+@pytest.mark.parametrize("scenario", NETWORKS)
+def test_a_networks_entry_holds_a_budget_and_env_settings_and_nothing_tuned(scenario: str) -> None:
+    # What the docs' entries table says: these networks, which had tuned entries, train with the default itself.
+    entry = yaml.safe_load(default_config_file("maddpg").read_text())[f"sb3_maddpg/{scenario}-v0"]
+    assert set(entry) <= {"n_timesteps", "policy", "env_kwargs"}
+    # `train --scenario S` against the default under the entry's env settings (the episodes it counts)
+    merged, _ = run_hyperparams(default_config_file("maddpg"), None, scenario, MADDPG, None)
+    default, _ = run_hyperparams(default_config_file("maddpg"), "default", scenario, MADDPG, entry.get("env_kwargs"))
+    assert {key for key in default.keys() | merged.keys() if default.get(key) != merged.get(key)} <= {"n_timesteps"}
+
+
 def test_the_default_counts_its_budget_and_validations_in_the_networks_episodes() -> None:
     # 30 episodes, validated from the 10th every second one, whatever an episode's decisions (docs/defaults.md)
     assert episode_decisions("arterial4x4") == 720  # an hour at 5 s decisions

@@ -5,12 +5,20 @@ seeds:
 - 2
 env_kwargs:
   delta_time: 10
-command: sb3-maddpg train --scenario paper-standin --seed S --out DIR  (S in 0, 1,
-  2)
+scenario_settings:
+  preset: paper
+  begin: 0
+  end: 3600
+  delta_time: 1
+  yellow_time: 4
+  min_green: 5
+command: sb3-maddpg train --scenario paper-standin --seed S --threads 1 --out DIR
+  (S in 0, 1, 2; the default with the entry's 10 s decisions), then DIR/best_model.zip
+model_file: best_model.zip
 delay_mean:
-  0: 69.6762754491018
-  1: 110.2222874251497
-  2: 86.14164071856288
+  0: 57.12722155688622
+  1: 58.96817365269462
+  2: 58.8619880239521
 versions:
   python: 3.11.7
   sb3-maddpg: 0.1.0

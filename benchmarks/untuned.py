@@ -13,8 +13,8 @@ evaluation episodes, each learner's training minutes per seed, and the issue's t
 
 Every budget is the default's (``n_timesteps: [30, episode]``: 10,800 decisions, arterial4x4's 21,600), except grid4x4's,
 which keeps the 100 episodes its tuned entry trained for, and paper-standin plays its entry's 10 s decisions. On
-the four networks that had a tuned entry (cologne8, grid4x4, ingolstadt21, paper-standin) only MADDPG trains:
-its target is that entry's mean. A scenario already complete in OUT is only re-tabulated.
+the four networks that have or had a tuned entry (cologne8, grid4x4, ingolstadt21, paper-standin) only MADDPG
+trains: its target is that entry's mean. A scenario already complete in OUT is only re-tabulated.
 
 An evaluation episode is **jammed** when its average delay is over twice fixed-time's on the same
 seed, or when vehicles arrived in its last ten minutes at under a quarter of fixed-time's rate on
@@ -37,7 +37,7 @@ from rich.table import Table
 from sb3_maddpg.compare import compare, format_cell
 
 UNTUNED = ("cologne1", "cologne3", "ingolstadt1", "ingolstadt7", "arterial4x4")
-# the former tuned entries' 3-seed means (s/veh)
+# the tuned entries' 3-seed means (s/veh): ingolstadt21's is still in configs/maddpg.yml
 TUNED = {"cologne8": 18.60, "grid4x4": 32.48, "ingolstadt21": 58.67, "paper-standin": 88.68}
 RESCO_IDQN = {"cologne3": 23.99, "cologne8": 22.06, "ingolstadt21": 59.64, "grid4x4": 32.95}
 BUDGETS = {"grid4x4": 36000}  # grid4x4 keeps its 100 episodes; the others get the default's budget
@@ -90,9 +90,7 @@ def verdicts(scenario: str, rows: dict[str, dict], locked: dict[str, list[int]])
     lines = []
     if scenario in TUNED:
         target = 1.05 * TUNED[scenario]
-        lines.append(
-            f"MADDPG {maddpg:.2f} within 5% of the former tuned entry's {TUNED[scenario]:.2f}: {_met(maddpg <= target)}"
-        )
+        lines.append(f"MADDPG {maddpg:.2f} within 5% of the tuned entry's {TUNED[scenario]:.2f}: {_met(maddpg <= target)}")
     else:
         rules = all(maddpg < delay[c] for c in RULES if c in delay)
         lines.append(f"MADDPG below fixed-time and max-pressure: {_met(rules)}")
@@ -129,7 +127,7 @@ def main() -> None:
     notes = []
     for scenario in args.scenarios.split(","):
         out = Path(args.out) / scenario
-        trained = [a for a in learners if a == "maddpg" or scenario not in TUNED]  # the formerly tuned: MADDPG's target
+        trained = [a for a in learners if a == "maddpg" or scenario not in TUNED]  # tuned (or formerly): MADDPG's target
         result = compare(
             scenario,
             [*RULES, *trained],

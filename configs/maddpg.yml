@@ -97,7 +97,7 @@ sb3_maddpg/grid4x4-v0:
 
 sb3_maddpg/paper-standin-v0:
   # The default's settings, with decisions every 10 s instead of the paper's 1 s (the paper's 4 s
-  # yellow and 5 s min green stay): 30 episodes of 360 decisions.
+  # yellow and 5 s min green stay): 30 episodes of 360 decisions. Here for rl-zoo3, as cologne8's.
   n_timesteps: 10800
   policy: MlpPolicy
   env_kwargs:

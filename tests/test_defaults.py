@@ -90,7 +90,7 @@ def test_the_default_holds_what_the_docs_say(tmp_path: Path) -> None:
     assert model.train_freq.frequency == 1  # cologne1's one light: a step per decision
 
 
-NETWORKS = ("cologne8", "grid4x4", "paper-standin")  # the catalogue networks with an entry (ingolstadt21's is still tuned)
+NETWORKS = ("cologne8", "grid4x4", "paper-standin")  # entries of networks (ingolstadt21's is still tuned, tiny's the tests')
 
 
 @pytest.mark.parametrize("scenario", NETWORKS)

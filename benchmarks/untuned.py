@@ -12,7 +12,8 @@ evaluation episodes, each learner's training minutes per seed, and the issue's t
     python benchmarks/untuned.py --out runs/untuned --jobs 2       # all nine networks, 3 seeds
 
 Every budget is the default's (``n_timesteps: [30, episode]``: 10,800 decisions, arterial4x4's 21,600), except grid4x4's,
-which keeps the 100 episodes its tuned entry trained for, and paper-standin plays its entry's 10 s decisions. On
+which keeps the 100 episodes its tuned entry trained for. Each network plays the env settings of its MADDPG entry,
+which are the network's, not tuning (paper-standin's 10 s decisions). On
 the four networks that have or had a tuned entry (cologne8, grid4x4, ingolstadt21, paper-standin) only MADDPG
 trains: its target is that entry's mean. A scenario already complete in OUT is only re-tabulated.
 
@@ -34,19 +35,29 @@ from quality import training_minutes
 from rich.console import Console
 from rich.table import Table
 
+from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.compare import compare, format_cell
+from sb3_maddpg.config import load_file, resolve
+from sb3_maddpg.maddpg import MADDPG
 
 UNTUNED = ("cologne1", "cologne3", "ingolstadt1", "ingolstadt7", "arterial4x4")
 # the tuned entries' 3-seed means (s/veh): ingolstadt21's is still in configs/maddpg.yml
 TUNED = {"cologne8": 18.60, "grid4x4": 32.48, "ingolstadt21": 58.67, "paper-standin": 88.68}
 RESCO_IDQN = {"cologne3": 23.99, "cologne8": 22.06, "ingolstadt21": 59.64, "grid4x4": 32.95}
 BUDGETS = {"grid4x4": 36000}  # grid4x4 keeps its 100 episodes; the others get the default's budget
-ENV_KWARGS = {"paper-standin": {"delta_time": 10}}  # its entry's: the paper preset's 1 s decisions are 10x the budget
 LEARNERS = ("idqn", "ddpg", "maddpg")
 RULES = ("fixed", "max-pressure")
 LAST_MINUTES = 10  # the end of the episode over which draining is judged
 JAM_RATE = 0.25  # arrivals per minute at the end, as a fraction of fixed-time's on the same seed
 JAM_DELAY = 2.0  # average delay, as a multiple of fixed-time's on the same seed
+
+
+def entry_env_settings(scenario: str) -> dict[str, Any] | None:
+    """The env settings of the scenario's entry in configs/maddpg.yml (None when it has none).
+
+    :param scenario: a catalogue scenario
+    """
+    return resolve(load_file(default_config_file("maddpg")), scenario, MADDPG)["env_kwargs"] or None
 
 
 def late_arrivals(evaluation: dict[str, Any]) -> float:
@@ -133,7 +144,7 @@ def main() -> None:
             [*RULES, *trained],
             out,
             seeds=args.seeds,
-            env_kwargs=ENV_KWARGS.get(scenario),
+            env_kwargs=entry_env_settings(scenario),
             timesteps=BUDGETS.get(scenario),
             load_best=True,
             config_key="default",

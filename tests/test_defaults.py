@@ -15,7 +15,7 @@ from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.common.agent_layout import AgentLayout
 from sb3_maddpg.common.checks import ConfigError
 from sb3_maddpg.compare import learner_config, resolve_settings
-from sb3_maddpg.config import budgets_in_decisions, check_values
+from sb3_maddpg.config import budgets_in_decisions, check_values, load_file
 from sb3_maddpg.envs import episode_decisions, make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.runner import evaluate
@@ -96,11 +96,12 @@ NETWORKS = ("cologne8", "grid4x4", "paper-standin")  # entries of networks (ingo
 @pytest.mark.parametrize("scenario", NETWORKS)
 def test_a_networks_entry_holds_a_budget_and_env_settings_and_nothing_tuned(scenario: str) -> None:
     # What the docs' entries table says: these networks, which had tuned entries, train with the default itself.
-    entry = yaml.safe_load(default_config_file("maddpg").read_text())[f"sb3_maddpg/{scenario}-v0"]
+    path = default_config_file("maddpg")
+    entry = load_file(path)[f"sb3_maddpg/{scenario}-v0"]
     assert set(entry) <= {"n_timesteps", "policy", "env_kwargs"}
     # `train --scenario S` against the default under the entry's env settings (the episodes it counts)
-    merged, _ = run_hyperparams(default_config_file("maddpg"), None, scenario, MADDPG, None)
-    default, _ = run_hyperparams(default_config_file("maddpg"), "default", scenario, MADDPG, entry.get("env_kwargs"))
+    merged, _ = run_hyperparams(path, None, scenario, MADDPG, None)
+    default, _ = run_hyperparams(path, "default", scenario, MADDPG, entry.get("env_kwargs"))
     assert {key for key in default.keys() | merged.keys() if default.get(key) != merged.get(key)} <= {"n_timesteps"}
 
 

@@ -65,7 +65,8 @@ def _make_env(**kwargs) -> CueMatchingEnv:
 )
 def test_reaches_the_optimum(env_kwargs, model_kwargs):
     env = CueMatchingEnv(**env_kwargs)
-    model = MADDPG(env, seed=0, **FAST, **model_kwargs).learn(1500)
+    # every variant plays the optimum after 700 steps already (measured): 1000 leave a margin
+    model = MADDPG(env, seed=0, **FAST, **model_kwargs).learn(1000)
     for k in range(model.n_sub_policies):
         model.policy.sub_policies[:] = k
         mean_return, _ = evaluate_policy(model, Monitor(env), n_eval_episodes=5)

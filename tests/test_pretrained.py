@@ -115,5 +115,6 @@ def test_shipped_policies_reproduce_their_recorded_results(scenario, no_sumo_lef
     if importlib.metadata.version("libsumo") != recorded_with:
         pytest.skip(f"the delays were recorded with SUMO {recorded_with}; another SUMO simulates other traffic")
     for seed, recorded in manifest["delay_mean"].items():
-        result = evaluate("pretrained:maddpg", scenario, seed=int(seed))
+        # without the emission device and the per-second queues, which change no vehicle's trip: 40% quicker
+        result = evaluate("pretrained:maddpg", scenario, seed=int(seed), emissions=False, queues=False)
         assert result["delay_mean"] == pytest.approx(recorded, abs=1e-6)

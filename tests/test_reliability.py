@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import cli_error, sumo_children
+from conftest import cli_error, sumo_children, torch_on_one_thread
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -289,30 +289,27 @@ VALUES = {
 }
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(
     entry=st.dictionaries(st.sampled_from(sorted(VALUES)), st.none(), max_size=4).flatmap(
         lambda keys: st.fixed_dictionaries({k: VALUES[k] for k in keys})
     )
 )
 def test_every_entry_trains_or_fails_with_one_line_before_writing(
-    tmp_path_factory: pytest.TempPathFactory, entry: dict
+    tmp_path_factory: pytest.TempPathFactory, capsys: pytest.CaptureFixture[str], entry: dict
 ) -> None:
+    # In this process (the CLI's main, as `sb3-maddpg` runs it): a fresh interpreter per example would spend
+    # its 3 s on imports; the subprocess route of bad input is the tests' above and test_cli's.
     tmp = tmp_path_factory.mktemp("entry")
     conf = _write(tmp / "e.yml", {**FAST, **entry})
     out = tmp / "run"
-    proc = subprocess.run(
-        [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "30", "--out", str(out), "--no-progress"],
-        env=ENV,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    if proc.returncode == 0:
+    capsys.readouterr()
+    with torch_on_one_thread():
+        code = _train(conf, out)
+    if code == 0:
         assert (out / "model.zip").is_file()
     else:
-        lines = proc.stderr.strip().splitlines()
-        assert proc.returncode == 2 and len(lines) == 1 and lines[0].startswith("sb3-maddpg: error: "), proc.stderr
+        assert code == 2 and cli_error(capsys)
         assert not out.exists(), f"{entry} failed after writing {sorted(p.name for p in out.iterdir())}"
 
 

@@ -140,8 +140,9 @@ def test_train_freq_auto_takes_a_gradient_step_per_two_lights_and_keeps_it_when_
 
 
 def test_a_short_training_on_tiny_with_the_default_beats_random_control_on_unseen_seeds(tmp_path: Path) -> None:
-    # The default entry (no tiny entry) for tiny's 50 episodes, without its validation, which would play 84 tiny
-    # episodes and changes nothing in the training: model.zip is the default's final policy either way.
+    # The default entry (no tiny entry) with its own budget, 30 of tiny's episodes, without its validation,
+    # which would play 44 tiny episodes and changes nothing in the training: model.zip is the default's final
+    # policy either way.
     data = yaml.safe_load(default_config_file("maddpg").read_text())
     data["default"]["validation"] = None
     config = tmp_path / "maddpg.yml"
@@ -154,11 +155,10 @@ def test_a_short_training_on_tiny_with_the_default_beats_random_control_on_unsee
         run,
         config_file=config,
         config_key="default",
-        timesteps=1500,
         progress_bar=False,
         announce=said.append,
     )
-    assert "1500 decisions, torch on" in said[0] and not (run / "validation.csv").exists()
+    assert "900 decisions, torch on" in said[0] and not (run / "validation.csv").exists()
     seeds = (7001, 7002)  # neither a training episode's nor a validation seed
     learned = np.mean([evaluate(str(model), "tiny", seed=s)["delay_mean"] for s in seeds])
     random = np.mean([evaluate("random", "tiny", seed=s)["delay_mean"] for s in seeds])

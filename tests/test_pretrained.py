@@ -104,6 +104,7 @@ def test_unknown_pretrained_controllers(no_sumo_left):
         evaluate("pretrained:ppo", "cologne8")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scenario", sorted(pretrained_module.available()))
 def test_shipped_policies_reproduce_their_recorded_results(scenario, no_sumo_left):
     """The shipped actors give, seed by seed, the delays recorded when they were exported; every seed's file is there."""

@@ -1,0 +1,88 @@
+"""Wall time of the test suite beside other work: the README's test command with N busy processes beside it.
+
+The issue's target: the suite under 15 minutes at a load of 4 on 2 cores. The other work here is ``--busy N``
+processes that each keep one core busy (a Python loop, at the suite's own priority), so the load is the
+suite's two workers (and the processes they start) plus N. With ``--idle`` the suite also runs alone first,
+and the script prints the ratio of the two runs, side by side in one run (the machine's speed drifts).
+It prints each run's wall time and the 1-minute load average sampled every 10 s during it (mean, max).
+
+    python benchmarks/suite_load.py --busy 2 [--idle] [-- PYTEST_ARGS]
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import os
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def spin() -> None:
+    """Keep one core busy until killed."""
+    while True:
+        pass
+
+
+def timed_suite(pytest_args: list[str], busy: int) -> tuple[float, list[float], str]:
+    """Run the suite with ``busy`` spinning processes beside it; its wall time, the load samples, its last line.
+
+    :param pytest_args: extra pytest arguments
+    :param busy: how many busy processes
+    """
+    spinners = [multiprocessing.Process(target=spin, daemon=True) for _ in range(busy)]
+    for process in spinners:
+        process.start()
+    loads: list[float] = []
+    stop = threading.Event()
+
+    def sample() -> None:
+        while not stop.wait(10):
+            loads.append(os.getloadavg()[0])
+
+    sampler = threading.Thread(target=sample, daemon=True)
+    sampler.start()
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *pytest_args],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+        )
+    finally:
+        wall = time.perf_counter() - start
+        stop.set()
+        for process in spinners:
+            process.kill()
+            process.join()
+    lines = done.stdout.strip().splitlines()
+    return wall, loads, lines[-1] if lines else done.stderr.strip()[-500:]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--busy", type=int, default=2, help="busy processes beside the suite (default 2)")
+    parser.add_argument("--idle", action="store_true", help="run the suite alone first, for the ratio")
+    parser.add_argument("pytest_args", nargs="*", help="extra pytest arguments (after --)")
+    args = parser.parse_args()
+    if args.busy < 0:
+        parser.error(f"--busy must be at least 0, got {args.busy}")
+    runs = [0, args.busy] if args.idle else [args.busy]
+    walls = {}
+    for busy in runs:
+        wall, loads, last = timed_suite(args.pytest_args, busy)
+        walls[busy] = wall
+        load = f"load {sum(loads) / len(loads):.2f} mean, {max(loads):.2f} max" if loads else "no load samples"
+        print(f"{busy} busy processes: {wall:.1f} s ({wall / 60:.1f} min), {load}: {last}", flush=True)
+    if args.idle:
+        print(f"beside {args.busy} busy processes / alone: {walls[args.busy] / walls[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -2,9 +2,10 @@
 
 The issue's target: the suite under 15 minutes at a load of 4 on 2 cores. The other work here is ``--busy N``
 processes that each keep one core busy (a Python loop, at the suite's own priority), so the load is the
-suite's two workers (and the processes they start) plus N. With ``--idle`` the suite also runs alone first,
+suite's workers (one per usable core, and the processes they start) plus N. With ``--idle`` the suite also runs alone first,
 and the script prints the ratio of the two runs, side by side in one run (the machine's speed drifts).
-It prints each run's wall time and the 1-minute load average sampled every 10 s during it (mean, max).
+It prints each run's wall time and the 1-minute load average sampled every 10 s during it (mean, max), and
+exits non-zero when a run's tests fail.
 
     python benchmarks/suite_load.py --busy 2 [--idle] [-- PYTEST_ARGS]
 """
@@ -14,6 +15,7 @@ from __future__ import annotations
 import argparse
 import multiprocessing
 import os
+import signal
 import subprocess
 import sys
 import threading
@@ -23,19 +25,25 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def spin() -> None:
-    """Keep one core busy until killed."""
-    while True:
-        pass
+def spin(parent: int) -> None:
+    """Keep one core busy until killed or until the script is gone, however it ended.
+
+    :param parent: the script's process id
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the script's to handle
+    while os.getppid() == parent:
+        for _ in range(1_000_000):
+            pass
 
 
-def timed_suite(pytest_args: list[str], busy: int) -> tuple[float, list[float], str]:
-    """Run the suite with ``busy`` spinning processes beside it; its wall time, the load samples, its last line.
+def timed_suite(pytest_args: list[str], busy: int) -> tuple[float, list[float], str, int]:
+    """Run the suite with ``busy`` spinning processes beside it; its wall time, the load samples, its last line
+    and pytest's exit status.
 
     :param pytest_args: extra pytest arguments
     :param busy: how many busy processes
     """
-    spinners = [multiprocessing.Process(target=spin, daemon=True) for _ in range(busy)]
+    spinners = [multiprocessing.Process(target=spin, args=(os.getpid(),), daemon=True) for _ in range(busy)]
     for process in spinners:
         process.start()
     loads: list[float] = []
@@ -58,11 +66,12 @@ def timed_suite(pytest_args: list[str], busy: int) -> tuple[float, list[float], 
     finally:
         wall = time.perf_counter() - start
         stop.set()
+        sampler.join()
         for process in spinners:
             process.kill()
             process.join()
     lines = done.stdout.strip().splitlines()
-    return wall, loads, lines[-1] if lines else done.stderr.strip()[-500:]
+    return wall, loads, lines[-1] if lines else done.stderr.strip()[-500:], done.returncode
 
 
 def main() -> None:
@@ -71,17 +80,21 @@ def main() -> None:
     parser.add_argument("--idle", action="store_true", help="run the suite alone first, for the ratio")
     parser.add_argument("pytest_args", nargs="*", help="extra pytest arguments (after --)")
     args = parser.parse_args()
-    if args.busy < 0:
-        parser.error(f"--busy must be at least 0, got {args.busy}")
+    if args.busy < 0 or (args.idle and args.busy == 0):
+        least = 1 if args.idle else 0  # with --idle the suite runs alone first
+        parser.error(f"--busy must be at least {least}{' with --idle' if args.idle else ''}, got {args.busy}")
     runs = [0, args.busy] if args.idle else [args.busy]
-    walls = {}
+    walls: dict[int, float] = {}
+    failed = False
     for busy in runs:
-        wall, loads, last = timed_suite(args.pytest_args, busy)
-        walls[busy] = wall
+        wall, loads, last, status = timed_suite(args.pytest_args, busy)
+        walls[busy], failed = wall, failed or status != 0
         load = f"load {sum(loads) / len(loads):.2f} mean, {max(loads):.2f} max" if loads else "no load samples"
         print(f"{busy} busy processes: {wall:.1f} s ({wall / 60:.1f} min), {load}: {last}", flush=True)
     if args.idle:
         print(f"beside {args.busy} busy processes / alone: {walls[args.busy] / walls[0]:.2f}")
+    if failed:
+        sys.exit("the suite failed: its times are not those of a passing run")
 
 
 if __name__ == "__main__":

@@ -65,7 +65,7 @@ def _make_env(**kwargs) -> CueMatchingEnv:
 )
 def test_reaches_the_optimum(env_kwargs, model_kwargs):
     env = CueMatchingEnv(**env_kwargs)
-    # every variant plays the optimum after 700 steps already (measured): 1000 leave a margin
+    # learn(700) already gives every variant the optimum (measured, each with its own schedule): 1,000 leaves a margin
     model = MADDPG(env, seed=0, **FAST, **model_kwargs).learn(1000)
     for k in range(model.n_sub_policies):
         model.policy.sub_policies[:] = k

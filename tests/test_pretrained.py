@@ -116,6 +116,7 @@ def test_shipped_policies_reproduce_their_recorded_results(scenario, no_sumo_lef
     if importlib.metadata.version("libsumo") != recorded_with:
         pytest.skip(f"the delays were recorded with SUMO {recorded_with}; another SUMO simulates other traffic")
     for seed, recorded in manifest["delay_mean"].items():
-        # without the emission device and the per-second queues, which change no vehicle's trip: 40% quicker
+        # without the emission device and the per-second queues, which change no vehicle's trip (an
+        # ingolstadt21 episode: 13.7 s against 23.0 s)
         result = evaluate("pretrained:maddpg", scenario, seed=int(seed), emissions=False, queues=False)
         assert result["delay_mean"] == pytest.approx(recorded, abs=1e-6)

@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import time
+import warnings
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -26,6 +27,8 @@ pytestmark = pytest.mark.usefixtures("no_sumo_left")
 FAST = {"learning_starts": 16, "batch_size": 16, "buffer_size": 1000, "env_kwargs": {"preset": "resco"}}
 CLI = [sys.executable, "-m", "sb3_maddpg.cli"]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1"}
+# Python's default filters hide these outside __main__: a user of the CLI does not see them
+HIDDEN_WARNINGS = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)
 
 
 def _write(path: Path, entry: dict) -> Path:
@@ -296,21 +299,35 @@ VALUES = {
     )
 )
 def test_every_entry_trains_or_fails_with_one_line_before_writing(
-    tmp_path_factory: pytest.TempPathFactory, capsys: pytest.CaptureFixture[str], entry: dict
+    tmp_path_factory: pytest.TempPathFactory, capfd: pytest.CaptureFixture[str], entry: dict
 ) -> None:
-    # In this process (the CLI's main, as `sb3-maddpg` runs it): a fresh interpreter per example would spend
-    # its 3 s on imports; the subprocess route of bad input is the tests' above and test_cli's.
+    # The CLI's main in this process (a fresh interpreter per example would spend its 3 s on imports; the
+    # test below takes the real `sb3-maddpg train` process); capfd reads what SUMO writes to fd 2 as well.
     tmp = tmp_path_factory.mktemp("entry")
     conf = _write(tmp / "e.yml", {**FAST, **entry})
     out = tmp / "run"
-    capsys.readouterr()
-    with torch_on_one_thread():
+    capfd.readouterr()
+    with torch_on_one_thread(), warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("default")
         code = _train(conf, out)
     if code == 0:
         assert (out / "model.zip").is_file()
     else:
-        assert code == 2 and cli_error(capsys)
+        assert code == 2 and cli_error(capfd)
+        shown = [w for w in caught if not issubclass(w.category, HIDDEN_WARNINGS)]  # more lines a user would see
+        assert not shown, [str(w.message) for w in shown]
         assert not out.exists(), f"{entry} failed after writing {sorted(p.name for p in out.iterdir())}"
+
+
+def test_a_bad_entry_ends_the_train_process_with_one_line_before_writing(tmp_path: Path) -> None:
+    conf = _write(tmp_path / "e.yml", {**FAST, "gamma": 2.0})
+    out = tmp_path / "run"
+    cmd = [*CLI, "train", "--scenario", "tiny", "-c", str(conf), "--timesteps", "30", "--out", str(out), "--no-progress"]
+    proc = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=300)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 2 and len(lines) == 1, proc.stderr
+    assert lines[0].startswith("sb3-maddpg: error: ") and "gamma must be a number in (0, 1]" in lines[0]
+    assert not out.exists()
 
 
 @pytest.fixture

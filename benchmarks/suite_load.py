@@ -80,9 +80,10 @@ def main() -> None:
     parser.add_argument("--idle", action="store_true", help="run the suite alone first, for the ratio")
     parser.add_argument("pytest_args", nargs="*", help="extra pytest arguments (after --)")
     args = parser.parse_args()
-    if args.busy < 0 or (args.idle and args.busy == 0):
-        least = 1 if args.idle else 0  # with --idle the suite runs alone first
-        parser.error(f"--busy must be at least {least}{' with --idle' if args.idle else ''}, got {args.busy}")
+    if args.busy < 0:
+        parser.error(f"--busy must be at least 0, got {args.busy}")
+    if args.idle and args.busy == 0:
+        parser.error("--idle runs the suite alone first: give --busy 1 or more for the run beside it")
     runs = [0, args.busy] if args.idle else [args.busy]
     walls: dict[int, float] = {}
     failed = False

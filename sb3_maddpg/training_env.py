@@ -44,7 +44,9 @@ def make_training_venv(algo: str, network: Network, settings: dict[str, Any], n_
     env = spec.wrap_env(EpisodeSeeds(make_env(network, **settings), settings.get("sumo_seed")))
     if n_envs > 1:
         try:
-            venv: VecEnv = SubprocVecEnv([lambda: Monitor(env)] * n_envs)
+            # spawn, not SB3's forkserver: this process's one fork server is the validations' pool's, with its
+            # modules preloaded (common.processes.share_fork_server); a worker imports as much either way
+            venv: VecEnv = SubprocVecEnv([lambda: Monitor(env)] * n_envs, start_method="spawn")
         finally:
             env.close()
     else:

@@ -104,6 +104,12 @@ def standard_error(delays: Sequence[float]) -> float:
     return float(np.std(delays, ddof=1) / np.sqrt(len(delays))) if len(delays) > 1 else 0.0
 
 
+# What a validation's fork server imports once: the task's own module (with SB3; 0.22 s per task of tiny
+# against 0.56 s with the evaluation runner alone, benchmarks/validation_worker.py) and torch._dynamo (loading
+# a model imports it, its optimizers do: 1.3 s of each process otherwise)
+WORKER_MODULES = (__name__, "torch._dynamo")
+
+
 def _play_in_worker(*args: Any) -> list[Any]:
     """:func:`play_candidate` in a validation's own process (a module-level function: the worker imports it)."""
     th.set_num_threads(1)  # a deterministic policy on one episode: nothing for more threads to do
@@ -293,8 +299,7 @@ class ValidationCallback(BaseCallback):
     def _background(self) -> LocalPool:
         """The pool the validations play in beside the training (made at the first need)."""
         if self._pool is None:
-            # torch._dynamo: loading a model imports it (its optimizers do), 1.3 s of each process otherwise
-            self._pool = LocalPool(1, preload=("sb3_maddpg.evaluation.runner", "torch._dynamo"))
+            self._pool = LocalPool(1, preload=WORKER_MODULES)
         return self._pool
 
     def _submit(self, decisions: int, folder: Path, start: float) -> None:

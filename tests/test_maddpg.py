@@ -182,7 +182,10 @@ def test_ensembles_keep_k_sub_policies_and_buffers(n_envs):
 
 @pytest.mark.parametrize("vec_env_cls", [DummyVecEnv, SubprocVecEnv])
 def test_multiple_envs(vec_env_cls):
-    env = make_vec_env(CueMatchingEnv, n_envs=2, vec_env_cls=vec_env_cls, env_kwargs=HETEROGENEOUS)
+    # spawn, as the package's own SubprocVecEnv: SB3's default would start this worker's one fork server without
+    # the modules the validation and compare tests' pools preload (common.processes.share_fork_server)
+    kwargs = {"vec_env_kwargs": {"start_method": "spawn"}} if vec_env_cls is SubprocVecEnv else {}
+    env = make_vec_env(CueMatchingEnv, n_envs=2, vec_env_cls=vec_env_cls, env_kwargs=HETEROGENEOUS, **kwargs)
     model = MADDPG(env, seed=0, **FAST).learn(400)
     assert model.num_timesteps == 400 and model.replay_buffer.size() == 200
     env.close()
@@ -391,15 +394,28 @@ def test_neighbourhood_critics_refuse_what_they_cannot_do():
 
 def test_random_action_schedule_explores_then_decays():
     env = CueMatchingEnv(n_agents=3, n_actions=(2, 3, 4))
+
+    def stored(**exploration) -> tuple[MADDPG, np.ndarray]:
+        """Actors that play phase 0 whatever they see (its logit 20 above the others), untrained, and the 1,199
+        actions they stored after the first (which is random)."""
+        model = MADDPG(env, seed=0, learning_starts=1, gradient_steps=0, exploration=exploration)
+        with th.no_grad():
+            model.actor.scale.weight.zero_()
+            model.actor.scale.bias.zero_()
+            model.actor.scale.bias[..., 0] = 20.0
+        model.learn(1200)
+        return model, model.replay_buffer.actions[1 : model.replay_buffer.pos, 0, :3].astype(int)
+
+    assert (stored(initial_eps=0.0)[1] == 0).all()
     # Always random: the stored actions are uniform over every agent's own phases, whatever the actors prefer.
-    model = MADDPG(env, seed=0, **FAST, exploration=dict(initial_eps=1.0, final_eps=1.0)).learn(1200)
-    stored = model.replay_buffer.actions[: model.replay_buffer.pos, 0, :3].astype(int)
+    _, actions = stored(initial_eps=1.0, final_eps=1.0)
     for agent, n in enumerate(env.n_actions):
-        counts = np.bincount(stored[:, agent], minlength=n)
+        counts = np.bincount(actions[:, agent], minlength=n)
         assert len(counts) == n and np.allclose(counts / counts.sum(), 1 / n, atol=0.06), (agent, counts)
     # 1 -> 0 over the first half: the rate is DQN's linear schedule, and then the actors act alone.
-    model = MADDPG(env, seed=0, **FAST, exploration=dict(fraction=0.5, initial_eps=1.0)).learn(400)
+    model, actions = stored(fraction=0.5, initial_eps=1.0)
     assert model.exploration_rate == 0.0 and model.exploration_schedule(0.75) == pytest.approx(0.5)
+    assert (actions[600:] == 0).all() and (actions[:300] != 0).any()
 
 
 def test_greedy_rollouts_play_the_actors_argmax():

@@ -7,6 +7,8 @@ import functools
 import json
 import os
 import shutil
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -400,6 +402,33 @@ def test_validations_that_fall_behind_hold_the_training_back_at_the_second(tmp_p
     run = four_seed_run(tmp_path, monkeypatch, conftest.play_slowly_in_worker, every=EPISODE, episodes=4)
     assert len(queued) == 4 and max(queued) == validation.QUEUED - 1  # each slower than an episode
     assert [int(r["timesteps"]) for r in rows(run / "validation.csv")] == [30, 60, 90, 120]
+
+
+FORK_SERVER = """
+import sys
+sys.path.insert(0, {data!r})
+import imported
+from sb3_maddpg.common.processes import LocalPool
+from sb3_maddpg.envs.network import Network
+from sb3_maddpg.training_env import make_training_venv
+from sb3_maddpg.validation import WORKER_MODULES
+
+if __name__ == "__main__":
+    venv = make_training_venv("maddpg", Network.of("tiny"), {{}}, 2, 0)  # two SUMO workers first
+    LocalPool(1, preload=("wave",))  # a module the package does not import
+    pool = LocalPool(1, preload=WORKER_MODULES)  # a validation's pool
+    names = ["wave", "sb3_maddpg.validation", "stable_baselines3", "torch._dynamo"]
+    print(pool.apply_async(imported.imported, (names,)).get(60))
+    venv.close()
+"""
+
+
+def test_a_pools_worker_comes_with_every_pools_modules_also_after_parallel_simulations() -> None:
+    """A process has one fork server: two pools' preloads add up, and n_envs > 1 does not start it without them."""
+    script = FORK_SERVER.format(data=str(Path(__file__).parent / "data"))
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines()[-1] == "[True, True, True, True]"
 
 
 def test_a_task_queued_behind_another_waits_for_its_turn() -> None:

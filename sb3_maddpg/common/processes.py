@@ -19,7 +19,7 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -173,6 +173,24 @@ class LocalResult(TaskResult):
         self._pool.wait_any(timeout)
 
 
+_PRELOADED: list[str] = []  # what this process's fork server imports once it starts
+
+
+def share_fork_server(preload: Iterable[str]) -> None:
+    """Add ``preload`` to the modules this process's fork server imports when it starts.
+
+    multiprocessing keeps one fork server per process, whoever starts it, and reads its preload list only
+    then: a pool's modules are added to those of the pools before it instead of replacing them, and the
+    package starts no server without them (its ``SubprocVecEnv`` workers spawn). A task forked from a server
+    that lacks its modules imports them itself (docs/speed.md, "Validation in the background").
+
+    :param preload: module names
+    """
+    _PRELOADED.extend(name for name in preload if name not in _PRELOADED)
+    if _PRELOADED:
+        multiprocessing.set_forkserver_preload(list(_PRELOADED))
+
+
 class LocalPool:
     """At most ``processes`` tasks at a time, each in a fresh process (as ``multiprocessing.Pool`` with
     ``maxtasksperchild=1``, but a killed worker fails its own task instead of hanging the pool).
@@ -181,14 +199,15 @@ class LocalPool:
     and no state of this process is copied) on Linux, ``spawn`` elsewhere.
 
     :param processes: how many tasks run at once
-    :param preload: modules the fork server imports once (Linux)
+    :param preload: modules the fork server imports once (Linux; added to those of the pools before,
+        :func:`share_fork_server`)
     """
 
     def __init__(self, processes: int, preload: tuple[str, ...] = ()) -> None:
         method = "forkserver" if sys.platform.startswith("linux") else "spawn"
         self.context = multiprocessing.get_context(method)
-        if method == "forkserver" and preload:
-            self.context.set_forkserver_preload(list(preload))
+        if method == "forkserver":
+            share_fork_server(preload)
         self.processes = processes
         self._waiting: list[LocalResult] = []
         self._running: list[LocalResult] = []

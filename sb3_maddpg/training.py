@@ -186,6 +186,7 @@ def train(
     else:
         curve = LearningCurveCallback(curve_path, per_decision, checkpoint.episodes, checkpoint.state["elapsed"], net.label)
     validator: ValidationCallback | None = None
+    model: BaseAlgorithm | None = None
     reuse_freed_memory()  # every learner's updates (MADDPG's learn() sets it as well)
     try:
         check_buffer_memory(hyperparams.get("buffer_size", default_value(algo_class, "buffer_size")), venv, start.where)
@@ -243,7 +244,16 @@ def train(
         finally:
             venv.close()
             curve.close()
+            _close_logger(model)
     return folder.out / "model.zip"
+
+
+def _close_logger(model: BaseAlgorithm | None) -> None:
+    """Close the run's SB3 logger (set by ``learn``): its TensorBoard writer keeps a thread and an open file
+    otherwise, one more for every training of the process."""
+    logger = getattr(model, "_logger", None)
+    if logger is not None:
+        logger.close()
 
 
 def _apply_threads(

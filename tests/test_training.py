@@ -6,6 +6,7 @@ import csv
 import importlib.util
 import subprocess
 import sys
+import threading
 import zipfile
 from pathlib import Path
 
@@ -208,6 +209,17 @@ def test_parallel_simulations_through_subprocesses(tmp_path: Path) -> None:
     rows = list(csv.DictReader((tmp_path / "run" / "learning_curve.csv").open()))
     assert len(rows) == 4  # 2 envs x 2 episodes of 30 decisions (SB3 counts 2 timesteps per vec step)
     assert int(rows[-1]["timesteps"]) == 120
+
+
+def test_a_training_leaves_no_thread_behind(tmp_path: Path) -> None:
+    """The run's logger is closed: its TensorBoard writer's thread (and file) ended with the training."""
+    conf = write_yaml(
+        tmp_path / "m.yml", {"tiny": {"learning_starts": 16, "batch_size": 16, "env_kwargs": {"preset": "resco"}}}
+    )
+    before = set(threading.enumerate())
+    train("maddpg", "tiny", tmp_path / "run", config_file=conf, timesteps=40, progress_bar=False)
+    assert set(threading.enumerate()) - before == set()
+    assert list((tmp_path / "run" / "tensorboard").rglob("events.out.tfevents.*"))  # it wrote its events
 
 
 def test_config_accepts_rl_zoo_floats_and_either_key_form() -> None:

@@ -160,6 +160,20 @@ def stacked_forward(layers: nn.Sequential, x: th.Tensor, index: th.Tensor | None
     return x
 
 
+def soft_update(params: list[th.Tensor], target_params: list[th.Tensor], tau: float) -> None:
+    """SB3's ``polyak_update`` (``target = (1 - tau) target + tau param``) in one foreach call per list instead
+    of two calls per tensor: the same bits on CPU.
+
+    :param params: the online tensors
+    :param target_params: their targets, in the same order
+    :param tau: the soft update coefficient (1: copy)
+    """
+    if target_params:  # foreach calls refuse empty lists
+        with th.no_grad():
+            th._foreach_mul_(target_params, 1.0 - tau)
+            th._foreach_add_(target_params, params, alpha=tau)
+
+
 def clip_grad_norm_per_network(parameters: Iterable[nn.Parameter], max_norm: float) -> th.Tensor:
     """Clip gradients so that each stacked network's gradient norm is at most ``max_norm``.
 

@@ -23,7 +23,7 @@ from stable_baselines3.common.utils import LinearSchedule, get_parameters_by_nam
 from sb3_maddpg.common.agent_layout import AgentLayout, get_agent_layout
 from sb3_maddpg.common.buffers import MultiAgentReplayBuffer, MultiAgentReplayBufferSamples
 from sb3_maddpg.common.memory import reuse_freed_memory
-from sb3_maddpg.common.torch_layers import clip_grad_norm_per_network
+from sb3_maddpg.common.torch_layers import clip_grad_norm_per_network, soft_update
 from sb3_maddpg.maddpg.critic_inputs import critic_input_class
 from sb3_maddpg.maddpg.model_file import check_saved_spaces, incomplete_model, saved_data
 from sb3_maddpg.maddpg.objectives import ACTOR_OBJECTIVES, CRITIC_LOSSES, LOGIT_REGULARIZATION, OTHER_ACTIONS, logit_penalty
@@ -219,12 +219,8 @@ class MADDPG(OffPolicyAlgorithm):
         self.actor_batch_norm_stats = get_parameters_by_name(self.actor, ["running_"])
         self.actor_batch_norm_stats_target = get_parameters_by_name(self.actor_target, ["running_"])
         # Each update reads these lists several times; walking the modules for them took a tenth of a small update.
-        self._trained: dict[th.nn.Module, list[th.Tensor]] = {net: list(net.parameters()) for net in (self.actor, self.critic)}
-        self._soft_updates: list[tuple[list[th.Tensor], list[th.Tensor], bool]] = [
-            (self._trained[self.critic], list(self.critic_target.parameters()), False),
-            (self._trained[self.actor], list(self.actor_target.parameters()), False),
-            (self.actor_batch_norm_stats, self.actor_batch_norm_stats_target, True),  # copied
-        ]
+        nets = (self.actor, self.critic, self.actor_target, self.critic_target)
+        self._parameters: dict[th.nn.Module, list[th.Tensor]] = {net: list(net.parameters()) for net in nets}
 
     def _convert_train_freq(self) -> None:
         if self.train_freq == "auto":
@@ -384,19 +380,17 @@ class MADDPG(OffPolicyAlgorithm):
         actor_loss = (-q.mean(dim=1) + LOGIT_REGULARIZATION * logit_penalty(logits)).sum()
         self._step(self.actor, actor_loss)
 
-        with th.no_grad():  # SB3's polyak_update, one call per list instead of two per tensor: the same bits on CPU
-            for online, target, copied in self._soft_updates:
-                if target:
-                    tau = 1.0 if copied else self.tau
-                    th._foreach_mul_(target, 1.0 - tau)
-                    th._foreach_add_(target, online, alpha=tau)
+        parameters = self._parameters
+        soft_update(parameters[self.critic], parameters[self.critic_target], self.tau)
+        soft_update(parameters[self.actor], parameters[self.actor_target], self.tau)
+        soft_update(self.actor_batch_norm_stats, self.actor_batch_norm_stats_target, 1.0)
         return critic_loss.item(), actor_loss.item()
 
     def _step(self, net: th.nn.Module, loss: th.Tensor) -> None:
         net.optimizer.zero_grad()
         loss.backward()
         if self.max_grad_norm is not None:
-            clip_grad_norm_per_network(self._trained.get(net) or net.parameters(), self.max_grad_norm)
+            clip_grad_norm_per_network(self._parameters[net], self.max_grad_norm)
         net.optimizer.step()
 
     def learn(
@@ -455,8 +449,7 @@ class MADDPG(OffPolicyAlgorithm):
             "critic_target",
             "actor_batch_norm_stats",
             "actor_batch_norm_stats_target",
-            "_trained",
-            "_soft_updates",
+            "_parameters",
         ]
         return [*super()._excluded_save_params(), *excluded]
 

@@ -44,10 +44,21 @@ RESULT_KEYS = {
     "series",
 }
 
-# What the package caches (``sb3-maddpg scenarios``' counts) goes to a folder of the test session's own,
-# also for the CLI's subprocesses, which inherit it: the tests leave the user's ~/.cache alone.
-os.environ["XDG_CACHE_HOME"] = tempfile.mkdtemp(prefix="sb3_maddpg_test_cache_")
-atexit.register(shutil.rmtree, os.environ["XDG_CACHE_HOME"], ignore_errors=True)
+# One temporary folder per test session, made by the first process that imports this file and removed when it
+# exits. The processes it starts inherit it and leave it alone: xdist's workers, the CLI's subprocesses, and the
+# forked tasks of the package's pools, which import this file again and end with os._exit (no atexit): each of
+# them used to leave a folder of its own behind.
+if "SB3_MADDPG_TEST_TMP" not in os.environ:
+    os.environ["SB3_MADDPG_TEST_TMP"] = tempfile.mkdtemp(prefix="sb3_maddpg_test_")
+    atexit.register(shutil.rmtree, os.environ["SB3_MADDPG_TEST_TMP"], ignore_errors=True)
+# What the package caches (``sb3-maddpg scenarios``' counts) goes there: the tests leave the user's ~/.cache alone.
+os.environ["XDG_CACHE_HOME"] = os.path.join(os.environ["SB3_MADDPG_TEST_TMP"], "cache")
+# So do SB3's loggers: every learn() that names no folder makes one (SB3-<time>, empty unless a file format is
+# asked for) in the system's temporary folder, some 650 per run of the suite otherwise.
+os.environ["SB3_LOGDIR"] = os.path.join(os.environ["SB3_MADDPG_TEST_TMP"], "sb3_logs")
+# And the temporary files of the processes it starts (this one's folder is fixed already): those that the
+# interrupt tests kill leave theirs (multiprocessing's pymp-*, an evaluation's outputs), and Ray its sessions.
+os.environ["TMPDIR"] = os.environ["SB3_MADDPG_TEST_TMP"]
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ROOT / "envs" / "tiny"

@@ -2,9 +2,10 @@
 
 The Huber loss (``critic_update.loss: huber``) is squared below an error of 1 and linear above it: it
 bounds the pull of a jam's huge errors, but an error above 1 pulls only as hard as one of 1 whatever its
-size. This trains MADDPG with an entry's settings (the YAML ``default`` unless ``--config-key`` says
-otherwise; no validation) and prints, for each fifth of its updates, the median over the updates of each
-update's quantiles of the critics' absolute TD errors, the share below 1 and the mean absolute target::
+size. This trains MADDPG with an entry of configs/maddpg.yml (``default`` unless ``--config-key`` names
+another, merged over it as ``train`` does; no validation; torch on one thread) and prints, for each fifth
+of its updates, the median over the updates of each update's quantiles of the critics' absolute TD
+errors, the share below 1 and the mean absolute target::
 
     python benchmarks/td_errors.py --scenario ingolstadt21 --timesteps 1800
     python benchmarks/td_errors.py --scenario ingolstadt21 --timesteps 1800 --reward-scale 0.1
@@ -21,7 +22,9 @@ import yaml
 
 import sb3_maddpg.maddpg.maddpg as maddpg_module
 from sb3_maddpg.algos import default_config_file
-from sb3_maddpg.config import load_file
+from sb3_maddpg.config import load_file, resolve
+from sb3_maddpg.maddpg import MADDPG
+from sb3_maddpg.maddpg.settings import CriticUpdate
 from sb3_maddpg.training import train
 
 QUANTILES = (0.1, 0.5, 0.9, 0.99)
@@ -32,7 +35,7 @@ def recording(loss, rows: list[list[float]]):
 
     def recorded(q: th.Tensor, target: th.Tensor, reduction: str = "none") -> th.Tensor:
         errors = (q - target).detach().abs().flatten()
-        quantiles = th.quantile(errors, th.tensor(QUANTILES)).tolist()
+        quantiles = th.quantile(errors, th.tensor(QUANTILES, device=errors.device)).tolist()
         rows.append([*quantiles, float((errors < 1).float().mean()), float(target.abs().mean())])
         return loss(q, target, reduction=reduction)
 
@@ -48,22 +51,24 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
 
-    entry = dict(load_file(default_config_file("maddpg"))[args.config_key], validation=None)
-    critic = dict(entry.get("critic_update") or {})
+    file = load_file(default_config_file("maddpg"))
+    entry = dict(file[args.config_key], validation=None)  # merged over the file's default, as train() does
     if args.reward_scale is not None:
-        critic["reward_scale"] = args.reward_scale
-    entry["critic_update"] = critic
-    loss = critic.get("loss", "mse")
+        entry["critic_update"] = {**(entry.get("critic_update") or {}), "reward_scale": args.reward_scale}
+    critic = CriticUpdate(**resolve({**file, args.config_key: entry}, args.config_key, MADDPG)["critic_update"])
     rows: list[list[float]] = []
-    maddpg_module.CRITIC_LOSSES = {**maddpg_module.CRITIC_LOSSES, loss: recording(maddpg_module.CRITIC_LOSSES[loss], rows)}
+    losses = maddpg_module.CRITIC_LOSSES
+    maddpg_module.CRITIC_LOSSES = {**losses, critic.loss: recording(losses[critic.loss], rows)}
     with tempfile.TemporaryDirectory(prefix="td_errors_") as tmp:
-        config = f"{tmp}/entry.yml"
-        with open(config, "w") as file:
-            yaml.safe_dump({args.config_key: entry}, file)
+        config = f"{tmp}/maddpg.yml"
+        with open(config, "w") as out:
+            yaml.safe_dump({**file, args.config_key: entry}, out, sort_keys=False)
         train("maddpg", args.scenario, f"{tmp}/run", config_file=config, config_key=args.config_key, timesteps=args.timesteps,
               seed=args.seed, threads=1, progress_bar=False)  # fmt: skip
+    if not rows:
+        raise SystemExit(f"no update in {args.timesteps} decisions: give more --timesteps than the entry's learning_starts")
     table = np.array(rows)
-    print(f"{args.scenario}, {loss} loss, reward scale {critic.get('reward_scale', 1.0)}, {len(table)} updates")
+    print(f"{args.scenario}, {critic.loss} loss, reward scale {critic.reward_scale}, {len(table)} updates")
     print("updates      | " + " ".join(f"p{round(q * 100)}".rjust(7) for q in QUANTILES) + " | below 1 | mean |target|")
     for part in np.array_split(np.arange(len(table)), 5):
         med = np.median(table[part], axis=0)

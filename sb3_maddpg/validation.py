@@ -56,11 +56,9 @@ from sb3_maddpg.common.processes import LocalPool, LocalResult, TaskFailed, Work
 from sb3_maddpg.common.utils import write_atomic
 from sb3_maddpg.config import ValidationSettings
 from sb3_maddpg.envs.errors import SimulationError, SimulationWarning
-from sb3_maddpg.envs.joint_env import make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.envs.sumo import libsumo_in_use
 from sb3_maddpg.evaluation import runner
-from sb3_maddpg.evaluation.models import load_model, model_env_kwargs
 from sb3_maddpg.run_folder import VALIDATION_TEMP
 
 BEST_MODEL = "best_model.zip"
@@ -88,18 +86,10 @@ def play_candidate(candidate: str, network: Network, seeds: Sequence[int], env_k
     :param seeds: the validation seeds
     :param env_kwargs: the training's env settings (and the SUMO backend)
     """
-    # The candidate is loaded once for all of its seeds, with the env settings it trained under, as evaluate() would
-    # load it for each: 45 ms for a cologne8 model on an idle machine, 130-190 ms on a busy one.
-    kwargs = {**model_env_kwargs(candidate, network, env_kwargs.get("preset")), **env_kwargs}
-    env = make_env(network, **kwargs)
-    try:
-        policy = load_model(candidate, env)
-    finally:
-        env.close()
     results: list[Any] = []
     for seed in seeds:
         try:
-            result = runner.evaluate(policy, network, seed=seed, env_kwargs=dict(kwargs), emissions=False, queues=False)
+            result = runner.evaluate(candidate, network, seed=seed, env_kwargs=dict(env_kwargs), emissions=False, queues=False)
             results.append(float(result["delay_mean"]))
         except SimulationError as exc:
             results.append(str(exc))

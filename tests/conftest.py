@@ -6,8 +6,8 @@ libsumo runs one simulation per process, so every env a test opens is closed by 
 
 from __future__ import annotations
 
-import atexit
 import contextlib
+import functools
 import gc
 import json
 import os
@@ -44,21 +44,31 @@ RESULT_KEYS = {
     "series",
 }
 
-# One temporary folder per test session, made by the first process that imports this file and removed when it
-# exits. The processes it starts inherit it and leave it alone: xdist's workers, the CLI's subprocesses, and the
-# forked tasks of the package's pools, which import this file again and end with os._exit (no atexit): each of
-# them used to leave a folder of its own behind.
-if "SB3_MADDPG_TEST_TMP" not in os.environ:
-    os.environ["SB3_MADDPG_TEST_TMP"] = tempfile.mkdtemp(prefix="sb3_maddpg_test_")
-    atexit.register(shutil.rmtree, os.environ["SB3_MADDPG_TEST_TMP"], ignore_errors=True)
-# What the package caches (``sb3-maddpg scenarios``' counts) goes there: the tests leave the user's ~/.cache alone.
-os.environ["XDG_CACHE_HOME"] = os.path.join(os.environ["SB3_MADDPG_TEST_TMP"], "cache")
-# So do SB3's loggers: every learn() that names no folder makes one (SB3-<time>, empty unless a file format is
-# asked for) in the system's temporary folder, some 650 per run of the suite otherwise.
-os.environ["SB3_LOGDIR"] = os.path.join(os.environ["SB3_MADDPG_TEST_TMP"], "sb3_logs")
-# And the temporary files of the processes it starts (this one's folder is fixed already): those that the
-# interrupt tests kill leave theirs (multiprocessing's pymp-*, an evaluation's outputs), and Ray its sessions.
-os.environ["TMPDIR"] = os.environ["SB3_MADDPG_TEST_TMP"]
+
+def pytest_configure(config: pytest.Config) -> None:
+    """One temporary folder for the whole test session, made here and removed at its end.
+
+    What the package caches (``sb3-maddpg scenarios``' counts) goes there, so the tests leave the user's
+    ~/.cache alone; so do SB3's loggers (every ``learn()`` that names no folder makes one, ``SB3-<time>``,
+    in the system's temporary folder: some 650 a run of the suite) and the temporary files of the processes
+    the tests start (``TMPDIR``): those the interrupt tests kill leave theirs (multiprocessing's ``pymp-*``,
+    an evaluation's outputs). Ray's sessions go to a folder of their own in the system's temporary folder,
+    whose short path keeps Ray's socket paths within their 107 bytes. xdist's workers, and every process a
+    test starts, inherit the variables; a worker makes none of its own.
+    """
+    if hasattr(config, "workerinput"):  # an xdist worker: its controller made them
+        return
+    folders = {
+        "SB3_MADDPG_TEST_TMP": tempfile.mkdtemp(prefix="sb3_maddpg_test_"),
+        "RAY_TMPDIR": tempfile.mkdtemp(prefix="ray"),
+    }
+    for folder in folders.values():
+        config.add_cleanup(functools.partial(shutil.rmtree, folder, ignore_errors=True))
+    root = folders["SB3_MADDPG_TEST_TMP"]
+    os.environ.update(
+        folders, XDG_CACHE_HOME=os.path.join(root, "cache"), SB3_LOGDIR=os.path.join(root, "sb3_logs"), TMPDIR=root
+    )
+
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ROOT / "envs" / "tiny"

@@ -24,7 +24,7 @@ import sb3_maddpg.maddpg.maddpg as maddpg_module
 from sb3_maddpg.algos import default_config_file
 from sb3_maddpg.config import load_file, resolve
 from sb3_maddpg.maddpg import MADDPG
-from sb3_maddpg.maddpg.settings import CriticUpdate
+from sb3_maddpg.maddpg.settings import CriticUpdate, settings_of
 from sb3_maddpg.training import train
 
 QUANTILES = (0.1, 0.5, 0.9, 0.99)
@@ -55,7 +55,7 @@ def main() -> None:
     entry = dict(file[args.config_key], validation=None)  # merged over the file's default, as train() does
     if args.reward_scale is not None:
         entry["critic_update"] = {**(entry.get("critic_update") or {}), "reward_scale": args.reward_scale}
-    critic = CriticUpdate(**resolve({**file, args.config_key: entry}, args.config_key, MADDPG)["critic_update"])
+    critic = settings_of(CriticUpdate, resolve({**file, args.config_key: entry}, args.config_key, MADDPG).get("critic_update"))
     rows: list[list[float]] = []
     losses = maddpg_module.CRITIC_LOSSES
     maddpg_module.CRITIC_LOSSES = {**losses, critic.loss: recording(losses[critic.loss], rows)}

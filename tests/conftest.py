@@ -58,15 +58,11 @@ def pytest_configure(config: pytest.Config) -> None:
     """
     if hasattr(config, "workerinput"):  # an xdist worker: its controller made them
         return
-    folders = {
-        "SB3_MADDPG_TEST_TMP": tempfile.mkdtemp(prefix="sb3_maddpg_test_"),
-        "RAY_TMPDIR": tempfile.mkdtemp(prefix="ray"),
-    }
-    for folder in folders.values():
+    root, ray = tempfile.mkdtemp(prefix="sb3_maddpg_test_"), tempfile.mkdtemp(prefix="ray")
+    for folder in (root, ray):
         config.add_cleanup(functools.partial(shutil.rmtree, folder, ignore_errors=True))
-    root = folders["SB3_MADDPG_TEST_TMP"]
     os.environ.update(
-        folders, XDG_CACHE_HOME=os.path.join(root, "cache"), SB3_LOGDIR=os.path.join(root, "sb3_logs"), TMPDIR=root
+        XDG_CACHE_HOME=os.path.join(root, "cache"), SB3_LOGDIR=os.path.join(root, "sb3_logs"), TMPDIR=root, RAY_TMPDIR=ray
     )
 
 

@@ -1,7 +1,7 @@
 # MADDPG hyperparameters (rl-zoo format). `default` applies to every scenario; a scenario's entry
 # (its name or its gymnasium id) updates it (sb3-maddpg train merges them; rl-zoo3 reads an entry alone).
 # Grouped settings are dicts: exploration (rollout_actions, noise_std, fraction, initial_eps,
-# final_eps), actor_update (gradient, other_actions), critic_update (loss, reward_scale, shared_reward);
+# final_eps), actor_update (gradient, other_actions, delay), critic_update (loss, reward_scale, shared_reward);
 # an entry's group changes the fields it names. `validation: null` drops the default's validation.
 # `paper` is the paper's Table 1, exactly (the class defaults are Table 1 as well):
 #   sb3-maddpg train --algo maddpg --scenario paper-standin --config-key paper --out runs/paper

@@ -26,7 +26,8 @@ from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import parallel_api_test, parallel_seed_test
 
 from sb3_maddpg.envs import ScenarioError, SimulationError, catalogue, get_scenario, make_env, make_parallel_env
-from sb3_maddpg.envs.observations import WAIT_SCALE_S
+from sb3_maddpg.envs.joint_env import JointTrafficEnv
+from sb3_maddpg.envs.observations import OBSERVATIONS, WAIT_SCALE_S, observed_out_lanes
 from sb3_maddpg.envs.signals import VEHICLE_SPACE_M
 
 pytestmark = pytest.mark.usefixtures("no_sumo_left")
@@ -34,7 +35,7 @@ pytestmark = pytest.mark.usefixtures("no_sumo_left")
 # -- API conformance ------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("observation", ["lanes", "paper"])
+@pytest.mark.parametrize("observation", OBSERVATIONS)
 def test_joint_env_passes_gymnasium_check_env(observation: str) -> None:
     env = gym.make("sb3_maddpg/tiny-v0", observation=observation)
     try:
@@ -43,7 +44,7 @@ def test_joint_env_passes_gymnasium_check_env(observation: str) -> None:
         env.close()
 
 
-@pytest.mark.parametrize("observation", ["lanes", "paper"])
+@pytest.mark.parametrize("observation", OBSERVATIONS)
 def test_parallel_env_passes_pettingzoo_api_test(open_parallel, observation: str) -> None:
     env = open_parallel("tiny", preset="paper", observation=observation)
     parallel_api_test(env, num_cycles=400)  # more cycles than the 300 decisions: the episode ends inside
@@ -199,15 +200,16 @@ def test_paper_observation_matches_hand_computation(open_env) -> None:
     assert checked_waits > 50  # the check covered queued lanes, not only empty ones
 
 
-def test_lanes_observation_matches_hand_computation(open_env) -> None:
-    env = open_env("tiny", preset="paper", observation="lanes")  # 1 s decisions
+@pytest.mark.parametrize("observation", ["lanes", "lanes+out"])
+def test_lanes_observation_matches_hand_computation(open_env, observation: str) -> None:
+    env = open_env("tiny", preset="paper", observation=observation)  # 1 s decisions
     pe = env.parallel_env
     env.reset(seed=0)
     # Follow each light's green from the states SUMO shows: the phase one-hot is the last green
     # shown, and the agent may switch once no yellow runs and that green has lasted min_green.
     last_green = {s.tls_id: s.green_states[0] for s in pe.signals}
     green_since = dict.fromkeys(last_green, 0.0)
-    flags = []
+    flags, seen_out = [], 0.0
     for action in _alternating(120):
         obs, _, _, _, info = env.step(action)
         now = info["sim_time"]
@@ -218,17 +220,55 @@ def test_lanes_observation_matches_hand_computation(open_env) -> None:
             can_switch = state in s.green_states and now - green_since[s.tls_id] >= pe.min_green
             flags.append(can_switch)
             lanes = np.array([_lane_state(lane) for lane in s.in_lanes])
+            out = np.array([_lane_state(lane) for lane in s.out_lanes]) if observation == "lanes+out" else np.zeros((0, 4))
             expected = np.concatenate(
                 [
                     lanes[:, 0] / WAIT_SCALE_S,
                     lanes[:, 1] / lanes[:, 3],
                     lanes[:, 2] / lanes[:, 3],
+                    out[:, 1] / out[:, 3],
+                    out[:, 2] / out[:, 3],
                     np.eye(s.n_phases)[s.green_states.index(last_green[s.tls_id])],
                     [float(can_switch)],
                 ]
             )
             np.testing.assert_allclose(obs[sl], np.clip(expected, 0, 1), rtol=1e-6, atol=1e-7)
+            seen_out += out[:, 1].sum()
     assert 0 < sum(flags) < len(flags)  # both flag values were checked
+    assert observation == "lanes" or seen_out > 0  # outgoing lanes carried traffic
+
+
+def _play(open_env, scenario: str, observation: str, steps: int, **kwargs) -> tuple[list[np.ndarray], JointTrafficEnv]:
+    env = open_env(scenario, observation=observation, **kwargs)
+    env.reset(seed=3)
+    history = [env.step(np.arange(len(env.action_space.nvec)) % env.action_space.nvec)[0] for _ in range(steps)]
+    env.close()
+    return history, env
+
+
+def test_short_roads_into_the_next_light_are_read_only_where_there_are_some(open_env) -> None:
+    # ingolstadt21's two pairs of lights 12.1 and 15.3 m apart are its only roads under 4 vehicles between lights
+    window = {"end": catalogue()["ingolstadt21"].begin + 200}
+    short, env = _play(open_env, "ingolstadt21", "lanes+short-out", 12, **window)
+    full, full_env = _play(open_env, "ingolstadt21", "lanes+out", 12, **window)
+    signals = env.parallel_env.signals
+    read = {s.tls_id: [s.out_lanes[k] for k in ks] for s, ks in zip(signals, observed_out_lanes("lanes+short-out", signals))}
+    assert {tls: sorted({lane.rsplit("_", 1)[0] for lane in lanes}) for tls, lanes in read.items() if lanes} == {
+        "243641585": ["-174800513"],
+        "gneJ257": ["174800513"],
+        "30503246": ["-136436466"],
+        "30624898": ["136436466"],
+    }
+    for s, sl, full_sl in zip(signals, env.agent_layout.obs_slices, full_env.agent_layout.obs_slices):
+        n_in, kept = 3 * len(s.in_lanes), [s.out_lanes.index(lane) for lane in read[s.tls_id]]
+        n_out = len(s.out_lanes)
+        columns = [*range(n_in), *(n_in + k for k in kept), *(n_in + n_out + k for k in kept)]
+        columns += range(n_in + 2 * n_out, full_sl.stop - full_sl.start)  # the phase and the flag
+        for a, b in zip(short, full):
+            np.testing.assert_array_equal(a[sl], b[full_sl][columns])
+    lanes, _ = _play(open_env, "cologne8", "lanes", 12, **COLOGNE8_SHORT)
+    same, _ = _play(open_env, "cologne8", "lanes+short-out", 12, **COLOGNE8_SHORT)
+    np.testing.assert_array_equal(np.array(lanes), np.array(same))  # no short road between its lights
 
 
 # -- a heterogeneous real network ---------------------------------------------------------------

@@ -272,7 +272,9 @@ def test_bad_model_files(tmp_path):
         (dict(exploration=dict(final_eps=True)), r"exploration.final_eps must be a number in \[0, 1\], got True"),
         (dict(exploration=dict(noise_std=float("nan"))), "exploration.noise_std must be a finite number >= 0, got nan"),
         (dict(exploration=dict(fractoin=0.5)), "exploration has no setting 'fractoin'; did you mean 'fraction'?"),
-        (dict(actor_update="expected"), "actor_update must be a dict of gradient, other_actions"),
+        (dict(actor_update=dict(delay=0)), "actor_update.delay must be an integer >= 1, got 0"),
+        (dict(actor_update=dict(delay=1.5)), "actor_update.delay must be an integer >= 1, got 1.5"),
+        (dict(actor_update="expected"), "actor_update must be a dict of gradient, other_actions, delay"),
     ],
 )
 def test_grouped_settings_are_checked(kwargs, match):
@@ -557,6 +559,20 @@ def test_actor_losses_replace_own_actions_in_the_buffer_or_the_current_joint_act
     assert th.equal(seen["joint"], model.critic.one_hot(expected))
     assert th.equal(seen["own"].argmax(dim=-1), expected.T)
     assert other_actions == "buffer" or not th.equal(greedy, data.actions)  # the two differ on these samples
+
+
+def test_a_policy_delay_steps_the_actors_and_the_targets_every_delay_steps():
+    model = MADDPG(CueMatchingEnv(**HETEROGENEOUS), seed=0, **FAST, actor_update=dict(delay=2)).learn(300)
+    data = model.replay_buffer.sample(64)
+    nets = (model.critic, model.actor, model.critic_target, model.actor_target)
+    before = [[p.clone() for p in net.parameters()] for net in nets]
+    for n_updates, changed in ((3, (True, False, False, False)), (4, (True, True, True, True))):
+        model._n_updates = n_updates
+        critic_loss, actor_loss = model._update(data)
+        assert np.isfinite(critic_loss) and (actor_loss is None) == (not changed[1])
+        after = [[p.clone() for p in net.parameters()] for net in nets]
+        assert [any(not th.equal(a, b) for a, b in zip(old, new)) for old, new in zip(before, after)] == list(changed)
+        before = after
 
 
 @pytest.mark.parametrize("share_critic", [False, True])

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from sb3_maddpg.envs import ScenarioError, catalogue, make_env
-from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings
+from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, observed_out_lanes
 from sb3_maddpg.envs.rewards import PAPER_DEFAULTS, REWARDS, RewardFunction
 
 # No example database in the repository: a failure prints its falsifying example instead.
@@ -132,9 +132,9 @@ def test_numpy_weights_are_accepted() -> None:
 def _check_lanes_structure(obs: np.ndarray, env) -> None:
     """Per agent: the phase one-hot has exactly one 1 and the may-switch flag is 0 or 1."""
     pe = env.parallel_env
-    for s, sl in zip(pe.signals, env.agent_layout.obs_slices):
+    for s, sl, out in zip(pe.signals, env.agent_layout.obs_slices, observed_out_lanes(pe.observation_kind, pe.signals)):
         part = obs[sl]
-        phase, flag = part[3 * len(s.in_lanes) : -1], part[-1]
+        phase, flag = part[3 * len(s.in_lanes) + 2 * len(out) : -1], part[-1]
         assert phase.sum() == 1 and set(np.unique(phase)) <= {0.0, 1.0} and flag in (0.0, 1.0)
 
 
@@ -157,7 +157,7 @@ def test_observations_stay_in_their_space(
             assert obs in env.observation_space
             for agent, sl in zip(env.agent_layout.agent_ids, env.agent_layout.obs_slices):
                 assert obs[sl] in env.parallel_env.observation_space(agent)
-            if observation == "lanes":
+            if observation != "paper":
                 _check_lanes_structure(obs, env)
     finally:
         env.close()

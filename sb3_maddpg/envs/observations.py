@@ -6,6 +6,12 @@
 - ``"lanes"``: per incoming lane the front vehicle's waiting time / 300 s, the volume and the queue
   (halting vehicles) / capacity, then the current green phase one-hot and whether the minimum green
   has elapsed (the agent may switch now).
+- ``"lanes+out"``: ``"lanes"`` and, before the phase, per outgoing lane the volume and the queue / capacity:
+  a light sees that the road it would send traffic into is full.
+- ``"lanes+short-out"``: the same for the outgoing lanes that are another light's incoming lanes and
+  hold fewer than :data:`SHORT_ROAD_VEHICLES` vehicles (the lanes read for them): between two lights
+  that close a queue has no room and reaches back into the junctions, which then lock each other.
+  On a network without such roads it is ``"lanes"``, value for value.
 
 Every value is clipped to [0, 1] so the observation always lies inside its space.
 """
@@ -22,7 +28,8 @@ from gymnasium import spaces
 from sb3_maddpg.envs.signals import TrafficLight
 
 WAIT_SCALE_S = 300.0
-OBSERVATIONS = ("lanes", "paper")
+OBSERVATIONS = ("lanes", "lanes+out", "lanes+short-out", "paper")
+SHORT_ROAD_VEHICLES = 4.0  # a road between two lights that holds fewer (30 m) is "short" for "lanes+short-out"
 
 
 @dataclass
@@ -44,58 +51,103 @@ class LaneReadings:
     co2: np.ndarray | None = None
 
 
-def observation_size(kind: str, light: TrafficLight) -> int:
+def observed_out_lanes(kind: str, lights: Sequence[TrafficLight]) -> list[np.ndarray]:
+    """Per agent, which of its outgoing lanes (positions in ``out_lanes``) its observation reads: all
+    (``"lanes+out"``), the short roads into another light (``"lanes+short-out"``) or none.
+
+    :param kind: one of :data:`OBSERVATIONS`
+    :param lights: the agents' traffic lights
+    """
+    if kind == "lanes+out":
+        return [np.arange(len(s.out_lanes)) for s in lights]
+    if kind != "lanes+short-out":
+        return [np.zeros(0, dtype=int) for _ in lights]
+    entering = [set(s.in_lanes) for s in lights]
+
+    def short_road_into_another(i: int, lane: str, capacity: float) -> bool:
+        return capacity < SHORT_ROAD_VEHICLES and any(lane in lanes for j, lanes in enumerate(entering) if j != i)
+
+    return [
+        np.array(
+            [k for k, (lane, c) in enumerate(zip(s.out_lanes, s.out_lane_capacity)) if short_road_into_another(i, lane, c)],
+            dtype=int,
+        )
+        for i, s in enumerate(lights)
+    ]
+
+
+def observation_size(kind: str, light: TrafficLight, n_out: int = 0) -> int:
     """Size of one agent's observation.
 
-    :param kind: ``"paper"`` or ``"lanes"``
+    :param kind: one of :data:`OBSERVATIONS`
     :param light: the agent's traffic light
+    :param n_out: the outgoing lanes it reads (:func:`observed_out_lanes`)
     """
     if kind == "paper":
         return 2
-    return 3 * len(light.in_lanes) + light.n_phases + 1
-
-
-def observation_space(kind: str, light: TrafficLight) -> spaces.Box:
-    """The Box an agent's observations lie in.
-
-    :param kind: ``"paper"`` or ``"lanes"``
-    :param light: the agent's traffic light
-    """
-    return spaces.Box(0.0, 1.0, shape=(observation_size(kind, light),), dtype=np.float32)
+    return 3 * len(light.in_lanes) + 2 * n_out + light.n_phases + 1
 
 
 class ObservationFunction:
     """Computes all agents' observations at once, as one joint vector in agent order.
 
-    :param kind: ``"paper"`` or ``"lanes"``
+    :param kind: one of :data:`OBSERVATIONS`
     :param lights: the agents' traffic lights
     :param in_lanes: per agent, indices of its incoming lanes in the readings
     :param n_lanes: number of lanes in the readings
+    :param out_lanes: per agent, indices of its outgoing lanes in the readings (needed by the kinds that
+        read some, :func:`observed_out_lanes`)
     """
 
-    def __init__(self, kind: str, lights: Sequence[TrafficLight], in_lanes: Sequence[np.ndarray], n_lanes: int) -> None:
+    def __init__(
+        self,
+        kind: str,
+        lights: Sequence[TrafficLight],
+        in_lanes: Sequence[np.ndarray],
+        n_lanes: int,
+        out_lanes: Sequence[np.ndarray] | None = None,
+    ) -> None:
         self.kind = kind
-        self.sizes = [observation_size(kind, s) for s in lights]
+        read_out = observed_out_lanes(kind, lights)
+        if out_lanes is None and any(len(k) for k in read_out):
+            raise ValueError(f"the {kind!r} observation reads outgoing lanes: give their indices (out_lanes)")
+        outs = [np.asarray(out_lanes[i], dtype=int)[k] for i, k in enumerate(read_out)] if out_lanes is not None else read_out
+        self.sizes = [observation_size(kind, s, len(out)) for s, out in zip(lights, outs)]
         bounds = np.cumsum([0, *self.sizes])
         self.slices = [slice(int(a), int(b)) for a, b in itertools.pairwise(bounds)]
+        # A lane into one light and out of another is read (and measured) the same for both.
         self._capacity = np.ones(n_lanes)
-        for s, idx in zip(lights, in_lanes):
+        for s, idx, k, out in zip(lights, in_lanes, read_out, outs):
             self._capacity[idx] = s.lane_capacity
+            if len(k):
+                self._capacity[out] = s.out_lane_capacity[k]
         self._in_cat = np.concatenate(in_lanes)
         self._starts = np.cumsum([0, *[len(i) for i in in_lanes[:-1]]])
         self._n_in = np.array([len(i) for i in in_lanes], dtype=np.float64)
         self._capacity_sum = np.add.reduceat(self._capacity[self._in_cat], self._starts)
         n_phases = [s.n_phases for s in lights]
         self._phase_offset = np.cumsum([0, *n_phases[:-1]])
-        # For "lanes": the joint vector gathers from [first_wait | volume | queue | phase one-hots | flags].
+        # For "lanes": the joint vector gathers from [first_wait | volume | queue | phase one-hots | flags]
+        # (the "+out" kinds also the volume and queue of the outgoing lanes read).
         phase_base, flag_base = 3 * n_lanes, 3 * n_lanes + sum(n_phases)
         self._gather = np.concatenate(
             [
-                np.concatenate([idx, n_lanes + idx, 2 * n_lanes + idx, phase_base + off + np.arange(p), [flag_base + i]])
-                for i, (idx, off, p) in enumerate(zip(in_lanes, self._phase_offset, n_phases))
+                np.concatenate(
+                    [
+                        *(idx, n_lanes + idx, 2 * n_lanes + idx),
+                        *(n_lanes + out, 2 * n_lanes + out),
+                        *(phase_base + off + np.arange(p), [flag_base + i]),
+                    ]
+                )
+                for i, (idx, out, off, p) in enumerate(zip(in_lanes, outs, self._phase_offset, n_phases))
             ]
         ).astype(int)
         self._features = np.zeros(flag_base + len(lights))
+
+    @property
+    def spaces(self) -> list[spaces.Box]:
+        """Each agent's observation space, in agent order."""
+        return [spaces.Box(0.0, 1.0, shape=(size,), dtype=np.float32) for size in self.sizes]
 
     def __call__(self, readings: LaneReadings, phases: np.ndarray, can_switch: np.ndarray) -> np.ndarray:
         """The joint observation.

@@ -43,6 +43,7 @@ class TrafficLight:
     :param out_lanes: outgoing lanes of its links
     :param lane_capacity: vehicles that fit on each incoming lane (length / 7.5 m)
     :param movements: for each green phase, (incoming lane index, outgoing lane index) pairs with green
+    :param out_lane_capacity: vehicles that fit on each outgoing lane
     """
 
     tls_id: str
@@ -51,6 +52,7 @@ class TrafficLight:
     out_lanes: tuple[str, ...]
     lane_capacity: np.ndarray
     movements: tuple[tuple[tuple[int, int], ...], ...]
+    out_lane_capacity: np.ndarray | None = None
 
     @property
     def n_phases(self) -> int:
@@ -93,7 +95,7 @@ class TrafficLight:
             )
             for state in greens
         )
-        return cls(tls_id, greens, in_lanes, out_lanes, lane_capacity(api, in_lanes), movements)
+        return cls(tls_id, greens, in_lanes, out_lanes, lane_capacity(api, in_lanes), movements, lane_capacity(api, out_lanes))
 
 
 def lane_capacity(api: Any, lanes: Sequence[str], read: Mapping[str, Sequence[str]] | None = None) -> np.ndarray:

@@ -17,7 +17,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from sb3_maddpg.envs.errors import ScenarioError, SimulationError, SimulationWarning
-from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction, observation_space
+from sb3_maddpg.envs.observations import OBSERVATIONS, LaneReadings, ObservationFunction
 from sb3_maddpg.envs.render import NetworkRenderer, check_display
 from sb3_maddpg.envs.rewards import RewardFunction, lane_priorities
 from sb3_maddpg.envs.scenarios import check_sumo_files, read_sumocfg
@@ -112,7 +112,14 @@ def _read_signals(
         slots = neighbour_directions(api, lights, neighbours)
         read = approach_lanes(api, lights, reach)
         if reach > 0:
-            lights = tuple(dataclasses.replace(s, lane_capacity=lane_capacity(api, s.in_lanes, read)) for s in lights)
+            lights = tuple(
+                dataclasses.replace(
+                    s,
+                    lane_capacity=lane_capacity(api, s.in_lanes, read),
+                    out_lane_capacity=lane_capacity(api, s.out_lanes, read),
+                )
+                for s in lights
+            )
         return lights, neighbours, slots, read
     finally:
         sim.close()
@@ -156,7 +163,9 @@ class TrafficSignalEnv(ParallelEnv):
     :param max_green: seconds a green phase lasts at most: an agent that asks to keep a green that
         long gets its next green phase instead (a safety rule of real controllers; it keeps a
         light from starving its other approaches into a deadlock); None: no limit
-    :param observation: ``"lanes"`` (per-lane state) or ``"paper"`` (the paper's two-value state)
+    :param observation: ``"lanes"`` (per-lane state), ``"lanes+out"`` (the same and the outgoing lanes' volumes
+        and queues), ``"lanes+short-out"`` (those of the short roads into another light only) or ``"paper"``
+        (the paper's two-value state); :mod:`sb3_maddpg.envs.observations`
     :param reward: ``"paper"``, ``"queue"``, ``"pressure"``, ``"diff-waiting-time"`` or ``"co2"``
         (:mod:`sb3_maddpg.envs.rewards`)
     :param reward_weights: the paper reward's a1, b1, a2, b2
@@ -289,7 +298,6 @@ class TrafficSignalEnv(ParallelEnv):
         )
         self.possible_agents = [s.tls_id for s in self.signals]
         self.agents: list[str] = []
-        self._observation_spaces = {s.tls_id: observation_space(observation, s) for s in self.signals}
         self._action_spaces = {s.tls_id: spaces.Discrete(s.n_phases) for s in self.signals}
 
         lanes = list(dict.fromkeys([lane for s in self.signals for lane in (*s.in_lanes, *s.out_lanes)]))
@@ -308,7 +316,8 @@ class TrafficSignalEnv(ParallelEnv):
         self._controlled = np.unique(np.concatenate(self._in_idx))  # the queue metric's lanes (raw = own index)
         self.lanes: tuple[str, ...] = tuple(lanes)
         self.in_lane_index, self.out_lane_index = self._in_idx, self._out_idx
-        self.observe = ObservationFunction(observation, self.signals, self._in_idx, len(lanes))
+        self.observe = ObservationFunction(observation, self.signals, self._in_idx, len(lanes), self._out_idx)
+        self._observation_spaces = {s.tls_id: space for s, space in zip(self.signals, self.observe.spaces)}
         self._n_phases = np.array([s.n_phases for s in self.signals])
         self._green_index = [{state: k for k, state in enumerate(s.green_states)} for s in self.signals]
         self.reward_fn = RewardFunction(

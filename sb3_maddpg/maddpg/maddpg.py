@@ -95,7 +95,7 @@ class MADDPG(OffPolicyAlgorithm):
     :param exploration: how rollouts explore: an :class:`~sb3_maddpg.maddpg.settings.Exploration` or a
         dict of its fields (``rollout_actions``, ``noise_std``, ``fraction``, ``initial_eps``, ``final_eps``)
     :param actor_update: what the actors ascend: an :class:`~sb3_maddpg.maddpg.settings.ActorUpdate` or a
-        dict of its fields (``gradient``, ``other_actions``)
+        dict of its fields (``gradient``, ``other_actions``, ``delay``)
     :param critic_update: what the critics fit: a :class:`~sb3_maddpg.maddpg.settings.CriticUpdate` or a
         dict of its fields (``loss``, ``reward_scale``, ``shared_reward``)
     :param replay_buffer_class: a :class:`~sb3_maddpg.common.buffers.MultiAgentReplayBuffer` subclass
@@ -353,13 +353,25 @@ class MADDPG(OffPolicyAlgorithm):
             data = self.replay_buffer.sample(batch_size, env=self._vec_normalize_env)
             critic_loss, actor_loss = self._update(data)  # type: ignore[arg-type]
             critic_losses.append(critic_loss)
-            actor_losses.append(actor_loss)
+            if actor_loss is not None:
+                actor_losses.append(actor_loss)
         self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
         self.logger.record("train/critic_loss", float(np.mean(critic_losses)))
-        self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
+        if actor_losses:
+            self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
 
-    def _update(self, data: MultiAgentReplayBufferSamples) -> tuple[float, float]:
-        """One gradient step of all critics and actors (eq. (5)-(7)), then the soft target update."""
+    def _update(self, data: MultiAgentReplayBufferSamples) -> tuple[float, float | None]:
+        """Gradient step ``_n_updates`` of all critics (eq. (6)) and, every ``actor_update.delay`` steps, of all actors
+        (eq. (5), (7)) followed by the soft target update; returns the critics' and the actors' loss (None: no actor step)."""
+        critic_loss = self._update_critics(data)
+        if self._n_updates % self.actor_update.delay != 0:  # TD3's policy delay
+            return critic_loss, None
+        actor_loss = self._update_actors(data)
+        self._update_targets()
+        return critic_loss, actor_loss
+
+    def _update_critics(self, data: MultiAgentReplayBufferSamples) -> float:
+        """One gradient step of all critics on their TD errors (eq. (6)); returns the loss."""
         # Critics: y_i = r_c r_i + gamma Q'_i(x', mu'_1(o'_1), ..., mu'_N(o'_N))  (eq. (6))
         with th.no_grad():
             next_actions = self.actor_target(data.next_observations, data.sub_policies).argmax(dim=-1).T
@@ -370,7 +382,10 @@ class MADDPG(OffPolicyAlgorithm):
         # separate critics: the sum gives each its own loss; a shared critic averages over agents
         critic_loss = per_agent.mean() if self.critic.shared else per_agent.sum()
         self._step(self.critic, critic_loss)
+        return critic_loss.item()
 
+    def _update_actors(self, data: MultiAgentReplayBufferSamples) -> float:
+        """One gradient step of all actors on their critics (eq. (5), (7)); returns the loss."""
         # Actors: ascend Q_i(x, a_1, ..., mu_i(o_i), ..., a_N)  (eq. (5), (7)), each agent's own action replaced
         logits = self.actor(data.observations, data.sub_policies)
         played = OTHER_ACTIONS[self.actor_update.other_actions](data, logits)
@@ -379,12 +394,14 @@ class MADDPG(OffPolicyAlgorithm):
         q = objective(self.critic, data.observations, self.critic.one_hot(played), buffer_own, logits)
         actor_loss = (-q.mean(dim=1) + LOGIT_REGULARIZATION * logit_penalty(logits)).sum()
         self._step(self.actor, actor_loss)
+        return actor_loss.item()
 
+    def _update_targets(self) -> None:
+        """The soft update of the target critics and actors."""
         parameters = self._parameters
         soft_update(parameters[self.critic], parameters[self.critic_target], self.tau)
         soft_update(parameters[self.actor], parameters[self.actor_target], self.tau)
         soft_update(self.actor_batch_norm_stats, self.actor_batch_norm_stats_target, 1.0)
-        return critic_loss.item(), actor_loss.item()
 
     def _step(self, net: th.nn.Module, loss: th.Tensor) -> None:
         net.optimizer.zero_grad()

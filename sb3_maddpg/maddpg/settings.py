@@ -75,15 +75,20 @@ class ActorUpdate:
         actions in the replay buffer (Lowe et al.), or ``"policy"``, their current actors' greedy
         actions, so that each actor learns a best response to the others' policies of now rather than
         to the old and random ones the buffer holds
+    :param delay: the actors and the target networks are updated every ``delay`` gradient steps, the critics
+        every step (TD3's ``policy_delay``; 1: every step, Table 1)
     """
 
     group: ClassVar[str] = "actor_update"
     gradient: str = "gumbel"
     other_actions: str = "buffer"
+    delay: int = 1
 
     def __post_init__(self) -> None:
         _check_choice("actor_update.gradient", self.gradient, ACTOR_OBJECTIVES)
         _check_choice("actor_update.other_actions", self.other_actions, OTHER_ACTIONS)
+        if not (isinstance(self.delay, numbers.Integral) and not isinstance(self.delay, bool) and self.delay >= 1):
+            raise ValueError(f"actor_update.delay must be an integer >= 1, got {self.delay!r}")
 
 
 @dataclass(frozen=True)

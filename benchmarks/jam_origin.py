@@ -7,7 +7,7 @@ vehicle stood still for over ``--still`` seconds, with the minute of the episode
 It also lists the network's pairs of lights joined by a road shorter than ``--short`` metres, where
 a queue has no room between two stop lines and reaches back into the junctions. Run:
 
-    python benchmarks/jam_origin.py --model RUN/best_model.zip --seeds 2000-2007
+    python benchmarks/jam_origin.py --model RUN/best_model.zip --seeds 2000,2001,2002,2003
     python benchmarks/jam_origin.py --scenario ingolstadt21   # the short roads only
 """
 
@@ -17,6 +17,7 @@ import argparse
 
 import sumolib
 
+from sb3_maddpg.compare.settings import parse_seeds
 from sb3_maddpg.envs import make_env
 from sb3_maddpg.envs.network import Network
 from sb3_maddpg.evaluation.models import load_model, model_env_kwargs, model_network
@@ -63,20 +64,11 @@ def locked_junctions(model_path: str, seed: int, still_s: float) -> tuple[int, d
         env.close()
 
 
-def seed_list(text: str) -> list[int]:
-    """``"0,1,5-7"`` -> [0, 1, 5, 6, 7]."""
-    seeds: list[int] = []
-    for part in text.split(","):
-        low, _, high = part.partition("-")
-        seeds += list(range(int(low), int(high or low) + 1))
-    return seeds
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--model", help="a trained model (model.zip or best_model.zip of a run)")
     parser.add_argument("--scenario", help="without --model: list this catalogue network's short roads only")
-    parser.add_argument("--seeds", type=seed_list, default=[0], help="traffic seeds, e.g. 2000-2007 or 0,1,2")
+    parser.add_argument("--seeds", type=parse_seeds, default=[0], help="traffic seeds, comma-separated (0)")
     parser.add_argument("--still", type=float, default=300.0, help="seconds a vehicle stands inside a junction (300)")
     parser.add_argument("--short", type=float, default=25.0, help="roads between two lights listed below this (m)")
     parser.add_argument("--show", type=int, default=4, help="junctions listed per seed")

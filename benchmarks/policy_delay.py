@@ -42,11 +42,10 @@ def step_ms(model: MADDPG, state: dict, delay: int, steps: int) -> float:
     model.actor_update = dataclasses.replace(model.actor_update, delay=delay)
     model.policy.load_state_dict(state)
     th.manual_seed(0)
-    for _ in range(2):  # warm-up
-        model._n_updates += 1
-        model._update(model.replay_buffer.sample(model.batch_size))
-    start = time.perf_counter()
-    for _ in range(steps):
+    warm_up = 2
+    for step in range(warm_up + steps):
+        if step == warm_up:
+            start = time.perf_counter()
         model._n_updates += 1
         model._update(model.replay_buffer.sample(model.batch_size))
     return (time.perf_counter() - start) / steps * 1000
